@@ -1,0 +1,1 @@
+"""File formats of the field (OpenSim .mot/.sto, ExternalLoads .xml, .trc, .c3d) and atomic output."""
