@@ -131,8 +131,8 @@ class Motion:
                                         path=src)
         object.__setattr__(self, "ground_reactions", grfs)
         if self.cycle_percent is not None:
-            object.__setattr__(self, "cycle_percent", _as_array("cycle_percent", np.asarray(self.cycle_percent)[:, None],
-                                                                (1,), n, src)[:, 0])
+            pct = _as_array("cycle_percent", np.asarray(self.cycle_percent)[:, None], (1,), n, src)[:, 0]
+            object.__setattr__(self, "cycle_percent", pct)
 
     @property
     def n_frames(self) -> int:
