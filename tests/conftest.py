@@ -1,0 +1,17 @@
+"""Shared fixtures. ``reference_dir`` points at ../shared/reference beside the checkout and skips when absent."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+REFERENCE_DIR = REPO_ROOT.parent / "shared" / "reference"
+
+
+@pytest.fixture(scope="session")
+def reference_dir() -> Path:
+    if not (REFERENCE_DIR / "README.md").is_file():
+        pytest.skip(f"shared reference data not found at {REFERENCE_DIR}")
+    return REFERENCE_DIR
