@@ -1,23 +1,135 @@
-"""Command line: ``msk simulate``, ``msk liner``, ``msk hipstress`` (thin layer over the Python API)."""
+"""Command line: ``msk simulate``, ``msk liner``, ``msk hipstress`` — a thin layer over :mod:`msk.app`.
+
+Every command validates its arguments here, at the boundary, and turns :class:`~msk.errors.MskError` /
+:class:`~contact.errors.ContactError` into a one-line message and exit status 2 (no traceback for bad input).
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
-__all__ = ["main"]
+__all__ = ["main", "build_parser"]
+
+BUILTIN_NAMES = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
+
+
+def _positive(kind):
+    def parse(text: str):
+        value = kind(text)
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
+        return value
+
+    return parse
+
+
+def _add_implant_args(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("implant (THA liner)")
+    g.add_argument("--head-diameter-mm", type=_positive(float), default=28.0, help="femoral head diameter (28)")
+    g.add_argument("--cup-diameter-mm", type=_positive(float), default=52.0, help="cup outer diameter (52)")
+    g.add_argument("--liner-thickness-mm", type=_positive(float), default=9.0, help="liner thickness (9)")
+    g.add_argument("--clearance-mm", type=float, default=None, help="radial clearance (liner default)")
+    g.add_argument("--cup-inclination-deg", type=float, default=40.0, help="radiographic inclination (40)")
+    g.add_argument("--cup-anteversion-deg", type=float, default=15.0, help="radiographic anteversion (15)")
+    g.add_argument("--liner-faces", type=_positive(int), default=None, help="bearing-surface triangles (~22752)")
+
+
+def _add_output_args(p: argparse.ArgumentParser, default_out: str) -> None:
+    p.add_argument("--out", type=Path, default=Path(default_out), help=f"output folder ({default_out})")
+    p.add_argument("--overwrite", action="store_true", help="allow writing into an existing, non-empty folder")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="msk", description=__doc__)
-    p.add_subparsers(dest="command", required=True)
+    p = argparse.ArgumentParser(prog="msk", description="Hip contact biomechanics: motion -> muscle forces -> "
+                                "hip contact force -> liner / cartilage pressure.")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    s = sub.add_parser("simulate", help="run the whole chain on a built-in motion or OpenSim files",
+                       description="Run motion -> inverse dynamics -> static optimisation -> joint reactions -> "
+                       "contact -> replay. Give a built-in motion name or --kinematics (and --grf/--external-loads).")
+    s.add_argument("motion", nargs="?", choices=BUILTIN_NAMES, help="built-in motion")
+    s.add_argument("--kinematics", type=Path, help="OpenSim coordinates .mot/.sto")
+    s.add_argument("--grf", type=Path, help="OpenSim ground-reaction .mot")
+    s.add_argument("--external-loads", type=Path, help="OpenSim ExternalLoads .xml naming the --grf columns")
+    s.add_argument("--in-degrees", choices=("auto", "yes", "no"), default="auto",
+                   help="override the file's inDegrees header (auto: header, checked against joint ranges)")
+    s.add_argument("--time-range", type=float, nargs=2, metavar=("START", "END"), help="crop the files [s]")
+    s.add_argument("--side", choices=("r", "l"), default="r", help="studied hip (r)")
+    s.add_argument("--frames", type=_positive(int), default=201, help="frames per built-in motion (201)")
+    s.add_argument("--mass", type=_positive(float), default=None, help="subject mass [kg] (scales the model)")
+    s.add_argument("--height", type=_positive(float), default=None, help="subject height [m] (scales the model)")
+    s.add_argument("--criterion", choices=("activation", "min-hip-force"), default="activation",
+                   help="static-optimisation criterion (sum of squared activations)")
+    s.add_argument("--hip", choices=("tha", "natural"), default="tha",
+                   help="contact model: THA liner (tha) or natural-hip cartilage (natural)")
+    s.add_argument("--no-liner", dest="liner", action="store_false", help="skip the contact model")
+    _add_implant_args(s)
+    _add_output_args(s, "out")
+    r = s.add_argument_group("replay")
+    r.add_argument("--no-replay", dest="replay", action="store_false", help="do not write OUT/replay.rrd")
+    r.add_argument("--spawn", action="store_true", help="open the rerun viewer")
+    r.add_argument("--connect", metavar="ADDR", default=None, help="stream to a running rerun viewer")
+    s.add_argument("--quiet", action="store_true", help="no progress bars")
+
+    ln = sub.add_parser("liner", help="liner contact from a force history file (.sto/.mot/.csv)",
+                        description="Liner contact pressure from a hip force history you already have (e.g. "
+                        "instrumented-implant loads). Columns: time plus the three force components [N], or in "
+                        "%%BW with --body-weight.")
+    ln.add_argument("--forces", type=Path, required=True, help=".sto/.mot/.csv with time and force columns")
+    ln.add_argument("--columns", nargs=3, metavar=("FX", "FY", "FZ"), default=None,
+                    help="force column names (default: the first three columns after time)")
+    ln.add_argument("--frame", choices=("pelvis", "liner"), default="pelvis",
+                    help="frame the forces are expressed in (pelvis: OpenSim pelvis axes, x ant, y sup, z right)")
+    ln.add_argument("--body-weight", type=_positive(float), default=None,
+                    help="body weight [N]: the file's forces are in %%BW")
+    ln.add_argument("--side", choices=("r", "l"), default="r")
+    _add_implant_args(ln)
+    _add_output_args(ln, "out-liner")
+
+    h = sub.add_parser("hipstress", help="analytic hip-stress model (Iglic) for one radiographic case")
+    h.add_argument("--force", type=_positive(float), required=True, help="resultant hip force R [N]")
+    h.add_argument("--inclination-deg", type=float, required=True,
+                   help="inclination of R in the frontal plane from the vertical [deg]")
+    h.add_argument("--ce-deg", type=float, required=True, help="centre-edge angle [deg]")
+    h.add_argument("--head-radius-mm", type=_positive(float), default=25.0, help="femoral head radius (25)")
+    h.add_argument("--mass", type=_positive(float), default=None, help="body mass [kg] for p/W")
     return p
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
-    print(f"command {args.command!r} is not implemented yet", file=sys.stderr)
-    return 2
+    from contact.errors import ContactError
+
+    from .errors import MskError
+
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.command == "simulate":
+        if (args.motion is None) == (args.kinematics is None):
+            parser.error("simulate: give either a built-in motion name or --kinematics FILE (not both)")
+        if args.kinematics is None and (args.grf or args.external_loads):
+            parser.error("simulate: --grf/--external-loads go with --kinematics")
+        if (args.grf is None) != (args.external_loads is None):
+            parser.error("simulate: --grf and --external-loads go together (the xml names the --grf columns)")
+        if (args.mass is None) != (args.height is None):
+            parser.error("simulate: --mass and --height go together")
+    from . import app
+
+    try:
+        if args.command == "simulate":
+            app.run_simulate(args, stream=sys.stdout)
+        elif args.command == "liner":
+            app.run_liner(args, stream=sys.stdout)
+        elif args.command == "hipstress":
+            app.run_hipstress(args, stream=sys.stdout)
+    except (MskError, ContactError) as exc:
+        print(f"msk {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"msk {args.command}: interrupted; no partial result files were left", file=sys.stderr)
+        return 130
+    return 0
 
 
 if __name__ == "__main__":
