@@ -1,5 +1,25 @@
 """contact: bearing-surface contact mechanics (DEA liner and cartilage, analytic hip stress); no MuJoCo."""
 
 from .errors import ContactError, DegenerateLawError, GeometryError, LoadError, MeshError
+from .laws import (
+    UHMWPE_E,
+    UHMWPE_NU,
+    LinearLaw,
+    LiteralCartilageLaw,
+    LogLaw,
+    PowerLaw,
+    SecantStiffeningLaw,
+    SpringLaw,
+    TangentStiffeningLaw,
+    confined_modulus,
+    literal_cartilage_law,
+)
+from .series import ContactSeries, FrameSolution, SolveStatus
+from .solver import OverlapModel, SphereGap, SpringBed, solve_frame, solve_history
 
 __all__ = ["ContactError", "DegenerateLawError", "MeshError", "LoadError", "GeometryError"]
+# laws, solver, results (liner helper)
+__all__ += ["UHMWPE_E", "UHMWPE_NU", "SpringLaw", "confined_modulus", "LinearLaw", "LogLaw", "SecantStiffeningLaw"]
+__all__ += ["TangentStiffeningLaw", "PowerLaw", "LiteralCartilageLaw", "literal_cartilage_law"]
+__all__ += ["OverlapModel", "SpringBed", "SphereGap", "solve_frame", "solve_history"]
+__all__ += ["SolveStatus", "FrameSolution", "ContactSeries"]
