@@ -1,0 +1,311 @@
+"""OpenSim tables (coordinates .mot/.sto, GRF .mot, ExternalLoads .xml) to the project's :class:`Motion`, and back.
+
+Conversion happens once, here: degrees to radians, OpenSim's y-up ground to the MuJoCo world
+(``WORLD_FROM_OPENSIM``), the pelvis coordinates to a world_from_pelvis rotation and position, ground reactions
+filtered and resampled onto the kinematics' time base. Nothing downstream sees OpenSim conventions.
+
+Pelvis (Rajagopal2016 ``ground_pelvis`` CustomJoint, checked in the .osim): rotation1 = pelvis_tilt about z,
+rotation2 = pelvis_list about x, rotation3 = pelvis_rotation about y, body-fixed in that order, then translations
+pelvis_tx/ty/tz along ground x/y/z; offsets are identity. So
+``ground_from_pelvis = Rz(tilt) @ Rx(list) @ Ry(rotation)`` and the pelvis origin is (tx, ty, tz) in ground.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import warnings
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from ..errors import MotionFormatError
+from ..motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
+from ..signal import GRF_CUTOFF_HZ, KINEMATICS_CUTOFF_HZ, lowpass, sample_rate_hz
+from .external_loads import ExternalForceSpec, ExternalLoadsSpec, read_external_loads, write_external_loads
+from .opensim import OpenSimTable, read_opensim_table, write_opensim_table
+
+__all__ = [
+    "MotionWarning",
+    "MYOLEG_COORDINATES",
+    "MYOLEG_BODIES",
+    "PELVIS_COORDINATES",
+    "opensim_pelvis_rotation",
+    "opensim_pelvis_angles",
+    "motion_from_opensim",
+    "load_opensim_motion",
+    "opensim_tables_from_motion",
+    "write_opensim_motion",
+]
+
+_SIDES = ("r", "l")
+#: MyoLeg's independent joint coordinates (Rajagopal names), right then left.
+MYOLEG_COORDINATES = tuple(f"{c}_{s}" for s in _SIDES for c in (
+    "hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle", "subtalar_angle", "mtp_angle"))
+#: MyoLeg bodies that an ExternalForce may be applied to.
+MYOLEG_BODIES = ("pelvis", "torso", *(f"{b}_{s}" for s in _SIDES
+                                      for b in ("femur", "tibia", "patella", "talus", "calcn", "toes")))
+PELVIS_COORDINATES = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz")
+#: |angle| above this [rad] is no human joint angle: the file is in degrees (or corrupt).
+_MAX_ANGLE_RAD = 3.5
+_UNBOUNDED = ("pelvis_rotation",)  # heading: any value is possible when the subject turns
+
+
+class MotionWarning(UserWarning):
+    """A motion file was imported with columns dropped or model coordinates missing (listed in the message)."""
+
+
+def _is_translation(label: str) -> bool:
+    return re.search(r"_t[xyz]$", label) is not None
+
+
+def opensim_pelvis_rotation(tilt, list_, rotation) -> np.ndarray:
+    """OpenSim ``ground_from_pelvis`` [shape (n, 3, 3)] from pelvis_tilt, pelvis_list, pelvis_rotation [rad]."""
+    angles = np.column_stack([np.ravel(tilt), np.ravel(list_), np.ravel(rotation)])
+    return Rotation.from_euler("ZXY", angles).as_matrix()  # intrinsic: Rz(tilt) @ Rx(list) @ Ry(rotation)
+
+
+def opensim_pelvis_angles(ground_from_pelvis) -> np.ndarray:
+    """Inverse of :func:`opensim_pelvis_rotation`: (tilt, list, rotation) [rad], shape (n, 3), unwrapped in time."""
+    ang = Rotation.from_matrix(np.asarray(ground_from_pelvis, dtype=np.float64)).as_euler("ZXY")
+    return np.unwrap(ang, axis=0)
+
+
+def _fs(table: OpenSimTable, what: str) -> float:
+    try:
+        return sample_rate_hz(table.time)
+    except ValueError as exc:
+        raise MotionFormatError(f"cannot filter the {what}: {exc}", path=table.path) from None
+
+
+def _filter(table: OpenSimTable, values: np.ndarray, cutoff_hz: float | None, what: str) -> np.ndarray:
+    if cutoff_hz is None or values.size == 0:
+        return values
+    fs = _fs(table, what)
+    if not (0 < cutoff_hz < 0.5 * fs):
+        raise MotionFormatError(f"{what} cut-off {cutoff_hz} Hz must lie in (0, {0.5 * fs:g}) Hz for data sampled "
+                                f"at {fs:g} Hz", path=table.path)
+    if table.n_rows < 4:
+        raise MotionFormatError(f"{table.n_rows} frames are too few to filter the {what}; pass a cut-off of None",
+                                path=table.path)
+    return lowpass(values, fs, cutoff_hz, axis=0)
+
+
+def _angles_to_rad(table: OpenSimTable, in_degrees: bool | None, check: list[str]) -> tuple[np.ndarray, bool]:
+    """All columns in SI (rotations in rad), after checking the kept rotational columns' range."""
+    degrees = table.in_degrees if in_degrees is None else bool(in_degrees)
+    degrees = bool(degrees)
+    rot = np.array([not _is_translation(s) for s in table.labels], dtype=bool)
+    data = np.array(table.data, dtype=np.float64)
+    if degrees:
+        data[:, rot] = np.deg2rad(data[:, rot])
+    for label in check:
+        if _is_translation(label) or label in _UNBOUNDED:
+            continue
+        col = data[:, table.labels.index(label)]
+        k = int(np.argmax(np.abs(col)))
+        if abs(col[k]) <= _MAX_ANGLE_RAD:
+            continue
+        raw = table.data[k, table.labels.index(label)]
+        if degrees:
+            msg = f"angle {raw!r} deg ({col[k]:.3g} rad) is beyond any joint's range (|q| > {_MAX_ANGLE_RAD} rad)"
+        else:
+            src = ("the in_degrees=False argument" if in_degrees is not None else
+                   "no inDegrees header line" if table.in_degrees is None else "the header's inDegrees=no")
+            msg = (f"value {raw!r} read as radians (per {src}) is beyond any joint's range (|q| > {_MAX_ANGLE_RAD} "
+                   "rad): the file looks like degrees; pass in_degrees=True (CLI: --in-degrees) if it is")
+        raise MotionFormatError(msg, path=table.path, line=table.line_of_row(k), column=label)
+    return data, degrees
+
+
+def _xyz(table: OpenSimTable, cols, spec: ExternalForceSpec, kind: str, xml: str | None) -> np.ndarray:
+    missing = [c for c in cols if not table.has(c)]
+    if missing:
+        ident = {"force": spec.force_identifier, "point": spec.point_identifier,
+                 "torque": spec.torque_identifier}[kind]
+        raise MotionFormatError(
+            f"ExternalForce {spec.name!r} names {kind}_identifier {ident!r}, but {table.path or 'the GRF table'} "
+            f"has no column(s) {missing}; available columns: {', '.join(table.labels)}", path=xml)
+    return np.column_stack([table.column(c) for c in cols])
+
+
+def _combine(parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]]):
+    """Several loads on one body as one exact wrench: total force, vertical-force-weighted point, moved torques."""
+    if len(parts) == 1:
+        return parts[0]
+    f = sum(p[0] for p in parts)
+    w = np.stack([np.abs(p[0][:, 1]) for p in parts])  # OpenSim y is vertical
+    tot = w.sum(axis=0)
+    share = np.where(tot > 0, w / np.where(tot > 0, tot, 1.0), np.eye(len(parts))[:, :1])
+    point = sum(share[i][:, None] * p[1] for i, p in enumerate(parts))
+    torque = sum(p[2] + np.cross(p[1] - point, p[0]) for p in parts)
+    return f, point, torque
+
+
+def _ground_reactions(grf: OpenSimTable, spec: ExternalLoadsSpec, bodies, cutoff_hz):
+    """Per body: (force, point, torque) in OpenSim ground, filtered, on the GRF's own time base."""
+    xml = spec.path
+    per_body: dict[str, list] = {}
+    for f in spec.enabled_forces:
+        if f.applied_to_body not in bodies:
+            raise MotionFormatError(f"ExternalForce {f.name!r} is applied to unknown body {f.applied_to_body!r}; "
+                                    f"valid bodies: {', '.join(bodies)}", path=xml)
+        for what, frame in (("force", f.force_expressed_in_body), ("point", f.point_expressed_in_body)):
+            if frame != "ground":
+                raise MotionFormatError(f"ExternalForce {f.name!r}: {what}_expressed_in_body is {frame!r}; only "
+                                        "'ground' is supported (express the data in ground first)", path=xml)
+        force = _xyz(grf, f.force_columns, f, "force", xml)
+        point = _xyz(grf, f.point_columns, f, "point", xml) if f.point_columns else np.zeros_like(force)
+        torque = _xyz(grf, f.torque_columns, f, "torque", xml) if f.torque_columns else np.zeros_like(force)
+        filt = _filter(grf, np.hstack([force, point, torque]), cutoff_hz, "ground reactions")
+        per_body.setdefault(f.applied_to_body, []).append((filt[:, :3], filt[:, 3:6], filt[:, 6:]))
+    return {b: _combine(parts) for b, parts in per_body.items()}
+
+
+def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = None,
+                        external_loads: ExternalLoadsSpec | None = None, *, in_degrees: bool | None = None,
+                        filter_kinematics_hz: float | None = KINEMATICS_CUTOFF_HZ,
+                        filter_grf_hz: float | None = GRF_CUTOFF_HZ, time_range: tuple[float, float] | None = None,
+                        model_coordinates: tuple[str, ...] = MYOLEG_COORDINATES,
+                        model_bodies: tuple[str, ...] = MYOLEG_BODIES, name: str | None = None) -> Motion:
+    """Build a :class:`Motion` (world frame, SI) from OpenSim tables. See :func:`load_opensim_motion`."""
+    if (grf is None) != (external_loads is None):
+        raise MotionFormatError("ground reactions need both the GRF table and the ExternalLoads file that names "
+                                "its columns", path=grf.path if grf is not None else external_loads.path)
+    labels = kinematics.labels
+    kept = [c for c in model_coordinates if c in labels]
+    pelvis_present = [c for c in PELVIS_COORDINATES if c in labels]
+    dropped = [c for c in labels if c not in model_coordinates and c not in PELVIS_COORDINATES]
+    absent = [c for c in model_coordinates if c not in labels] + [c for c in PELVIS_COORDINATES if c not in labels]
+    data, _ = _angles_to_rad(kinematics, in_degrees, kept + pelvis_present)
+    use = [labels.index(c) for c in kept + pelvis_present]
+    q = np.zeros((kinematics.n_rows, len(labels)))
+    q[:, use] = _filter(kinematics, data[:, use], filter_kinematics_hz, "kinematics")
+    t = kinematics.time
+    keep = np.ones(t.size, dtype=bool)
+    if time_range is not None:
+        t0, t1 = float(time_range[0]), float(time_range[1])
+        keep &= (t >= t0 - 1e-9) & (t <= t1 + 1e-9)
+        if not keep.any():
+            raise MotionFormatError(f"time range [{t0}, {t1}] s holds no frame of the kinematics "
+                                    f"([{t[0]}, {t[-1]}] s)", path=kinematics.path)
+    loads = {}
+    if grf is not None:
+        loads = _ground_reactions(grf, external_loads, model_bodies, filter_grf_hz)
+        tol = 1e-6
+        keep &= (t >= grf.time[0] - tol) & (t <= grf.time[-1] + tol)
+        if not keep.any():
+            raise MotionFormatError(f"the kinematics ([{t[0]}, {t[-1]}] s) and {grf.path} "
+                                    f"([{grf.time[0]}, {grf.time[-1]}] s) share no time span",
+                                    path=kinematics.path)
+    if dropped or absent:
+        msg = []
+        if dropped:
+            msg.append(f"dropped {len(dropped)} column(s) the model lacks: {', '.join(dropped)}")
+        if absent:
+            msg.append(f"the file lacks {len(absent)} model coordinate(s), held at their defaults: {', '.join(absent)}")
+        warnings.warn(f"{kinematics.path or 'kinematics'}: " + "; ".join(msg), MotionWarning, stacklevel=3)
+    tk = t[keep]
+    qk = q[keep]
+
+    def col(c: str) -> np.ndarray:
+        return qk[:, labels.index(c)] if c in labels else np.zeros(tk.size)
+
+    os_rot = opensim_pelvis_rotation(col("pelvis_tilt"), col("pelvis_list"), col("pelvis_rotation"))
+    os_pos = np.column_stack([col("pelvis_tx"), col("pelvis_ty"), col("pelvis_tz")])
+    reactions = []
+    for body, (f, p, m) in loads.items():
+        lin = [np.column_stack([np.interp(tk, grf.time, a[:, j]) for j in range(3)]) for a in (f, p, m)]
+        reactions.append(GroundReaction(body, *(v @ WORLD_FROM_OPENSIM.T for v in lin)))
+    sources = [s for s in (kinematics.path, grf.path if grf else None, external_loads.path if external_loads else None)
+               if s]
+    label = name if name is not None else (Path(kinematics.path).stem if kinematics.path else "motion")
+    return Motion(tk, tuple(kept), qk[:, [labels.index(c) for c in kept]], os_pos @ WORLD_FROM_OPENSIM.T,
+                  WORLD_FROM_OPENSIM @ os_rot, tuple(reactions), label, "; ".join(sources))
+
+
+def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str | os.PathLike[str] | None = None,
+                        external_loads_path: str | os.PathLike[str] | None = None, *,
+                        in_degrees: bool | None = None,
+                        filter_kinematics_hz: float | None = KINEMATICS_CUTOFF_HZ,
+                        filter_grf_hz: float | None = GRF_CUTOFF_HZ, time_range: tuple[float, float] | None = None,
+                        model_coordinates: tuple[str, ...] = MYOLEG_COORDINATES,
+                        model_bodies: tuple[str, ...] = MYOLEG_BODIES, name: str | None = None) -> Motion:
+    """Read OpenSim coordinates (+ optional GRF .mot and ExternalLoads .xml) into a world-frame :class:`Motion`.
+
+    in_degrees: ``None`` follows the header's ``inDegrees`` (radians when absent); ``True`` / ``False`` override it.
+        Angles beyond 3.5 rad after conversion raise :class:`MotionFormatError` (file, line, column).
+    filter_kinematics_hz / filter_grf_hz: zero-lag 4th-order Butterworth cut-offs [Hz] (``None``: no filter).
+        Ground reactions are filtered at their own rate, then linearly resampled onto the kinematics' times; the
+        motion is cropped to the span both cover, and to ``time_range`` = (t0, t1) [s] if given.
+    grf_path: defaults to the ExternalLoads ``<datafile>`` (relative to the .xml) when only the .xml is given.
+    model_coordinates: coordinates the model has (others are dropped; a :class:`MotionWarning` lists dropped and
+        missing names once). model_bodies: valid ``applied_to_body`` names.
+    """
+    kin = read_opensim_table(kinematics_path)
+    spec = read_external_loads(external_loads_path) if external_loads_path is not None else None
+    if grf_path is None and spec is not None:
+        if spec.datafile is None:
+            raise MotionFormatError("no GRF file given and the ExternalLoads file has no <datafile>",
+                                    path=spec.path)
+        if not spec.datafile.is_file():
+            raise MotionFormatError(f"its <datafile> {spec.datafile} does not exist; pass the GRF file explicitly",
+                                    path=spec.path)
+        grf_path = spec.datafile
+    if grf_path is not None and spec is None:
+        raise MotionFormatError("a GRF file needs the ExternalLoads .xml that says which columns act on which "
+                                "body (--external-loads)", path=str(grf_path))
+    grf = read_opensim_table(grf_path) if grf_path is not None else None
+    return motion_from_opensim(kin, grf, spec, in_degrees=in_degrees, filter_kinematics_hz=filter_kinematics_hz,
+                               filter_grf_hz=filter_grf_hz, time_range=time_range,
+                               model_coordinates=model_coordinates, model_bodies=model_bodies, name=name)
+
+
+def opensim_tables_from_motion(motion: Motion) -> tuple[OpenSimTable, OpenSimTable | None,
+                                                        tuple[ExternalForceSpec, ...]]:
+    """The inverse conversion: (coordinates table in degrees, GRF table or None, its ExternalForce entries).
+
+    Pelvis back to OpenSim's coordinates (y-up ground), joint angles to degrees; GRF columns are
+    ``<body>_force_v{x,y,z}``, ``<body>_force_p{x,y,z}``, ``<body>_torque_{x,y,z}`` in ground.
+    """
+    os_rot = WORLD_FROM_OPENSIM.T @ motion.pelvis_rotation
+    os_pos = motion.pelvis_position @ WORLD_FROM_OPENSIM
+    q = np.array(motion.coordinates)
+    rot = [not _is_translation(c) for c in motion.coordinate_names]
+    q[:, rot] = np.rad2deg(q[:, rot])
+    data = np.column_stack([np.rad2deg(opensim_pelvis_angles(os_rot)), os_pos, q])
+    kin = OpenSimTable(motion.time, PELVIS_COORDINATES + motion.coordinate_names, data, True,
+                       name=motion.name or "Coordinates")
+    if not motion.ground_reactions:
+        return kin, None, ()
+    labels, cols, specs = [], [], []
+    for g in motion.ground_reactions:
+        fid, pid, tid = f"{g.body}_force_v", f"{g.body}_force_p", f"{g.body}_torque_"
+        for ident, arr in ((fid, g.force), (pid, g.point), (tid, g.torque)):
+            labels += list(ExternalForceSpec.columns(ident))
+            cols.append(arr @ WORLD_FROM_OPENSIM)
+        specs.append(ExternalForceSpec(g.body, g.body, "ground", "ground", fid, pid, tid))
+    grf = OpenSimTable(motion.time, tuple(labels), np.hstack(cols), False, name=f"{motion.name}_grf")
+    return kin, grf, tuple(specs)
+
+
+def write_opensim_motion(motion: Motion, kinematics_path: str | os.PathLike[str], *,
+                         grf_path: str | os.PathLike[str] | None = None,
+                         external_loads_path: str | os.PathLike[str] | None = None, precision: int = 12) -> None:
+    """Write ``motion`` as OpenSim files (atomically): coordinates .mot (inDegrees=yes) and, when the motion has
+    ground reactions and both paths are given, the GRF .mot and an ExternalLoads .xml whose ``<datafile>`` points
+    at it (relative to the .xml's folder)."""
+    kin, grf, specs = opensim_tables_from_motion(motion)
+    comments = [f"Written by hipcontact from {motion.source or motion.name}. Units are S.I. units (second, meters, "
+                "Newtons, ...); angles are in degrees."]
+    write_opensim_table(kinematics_path, kin.time, kin.labels, kin.data, name=kin.name, in_degrees=True,
+                        comments=comments, precision=precision)
+    if grf is None or grf_path is None:
+        return
+    write_opensim_table(grf_path, grf.time, grf.labels, grf.data, name=grf.name, in_degrees=False,
+                        comments=["Ground reactions in the OpenSim ground frame: N, m, N m."], precision=precision)
+    if external_loads_path is not None:
+        rel = os.path.relpath(Path(grf_path).resolve(), Path(external_loads_path).resolve().parent)
+        write_external_loads(external_loads_path, specs, rel)
+
