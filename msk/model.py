@@ -1,17 +1,43 @@
 """Model composition: MyoLeg (myo-sim) plus the project's own MJCF pieces, edited with mujoco.MjSpec.
 
-(Minimal loader; the model-composition work extends this module without changing ``load_myoleg_spec``.)
+:func:`build_model` returns an :class:`MskModel`: the compiled MuJoCo model, checked name look-ups, the
+independent coordinates and MyoLeg's knee coupling (dependent knee/patella dofs are polynomials of the knee
+angle, held by joint equality constraints), and a second *analysis* model used by inverse dynamics and joint
+reactions (see :mod:`msk.joint_reaction`): the same model with three virtual slide joints appended after the
+hip hinges of each femur (femur-frame axes, at the hip centre, zero displacement), and with dof armature
+removed (a simulation stabiliser, not anatomy).
+
+Independent degrees of freedom (20): the free joint's six dofs (``root_tx, root_ty, root_tz``: world-frame
+translation of the ``Full Body`` origin; ``root_rx, root_ry, root_rz``: angular velocity in the ``Full Body``
+frame, MuJoCo's convention) followed by the 14 joint coordinates in :attr:`MskModel.coordinate_names`.
 """
 
 from __future__ import annotations
 
+import functools
 import warnings
+from dataclasses import dataclass, field
 
 import mujoco
+import numpy as np
 
-__all__ = ["load_myoleg_spec"]
+from .errors import UnknownCoordinateError, UnknownNameError
+
+__all__ = ["load_myoleg_spec", "build_model", "default_model", "MskModel", "ImplantConfig", "ROOT_DOF_NAMES", "SIDES"]
 
 MYOLEG_NAME = "myolegs"
+ROOT_JOINT = "root"
+ROOT_BODY = "Full Body"
+PELVIS_BODY = "pelvis"
+ROOT_DOF_NAMES = ("root_tx", "root_ty", "root_tz", "root_rx", "root_ry", "root_rz")
+SIDES = ("r", "l")
+_COORDS_PER_SIDE = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle",
+                    "subtalar_angle", "mtp_angle")
+#: Joints whose reaction is reported: (name, child body). The hips also get virtual slides in the analysis model
+#: (MuJoCo allows at most 6 dofs a body, so the 5-dof tibia cannot take three more: knees use Newton-Euler only).
+REACTION_JOINTS = tuple((f"{j}_{s}", f"{b}_{s}") for s in SIDES for j, b in (("hip", "femur"), ("knee", "tibia")))
+SLIDE_JOINTS = tuple((f"hip_{s}", f"femur_{s}") for s in SIDES)
+_AXES = ("x", "y", "z")
 
 
 def load_myoleg_spec() -> mujoco.MjSpec:
@@ -23,3 +49,304 @@ def load_myoleg_spec() -> mujoco.MjSpec:
         # we never save the spec to XML, so the warning carries no information here.
         warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
         return myo_sim.load_spec(MYOLEG_NAME)
+
+
+@dataclass(frozen=True)
+class ImplantConfig:
+    """Implant pieces added to the model as sites (they change no dynamics).
+
+    head_radius: [m] femoral head radius (28 mm head -> 0.014).
+    cup_inclination_deg, cup_anteversion_deg: radiographic cup angles (Murray 1993) in the pelvis frame.
+    """
+
+    head_radius: float = 0.014
+    cup_inclination_deg: float = 40.0
+    cup_anteversion_deg: float = 15.0
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.head_radius) and 0.005 < self.head_radius < 0.04):
+            raise ValueError(f"head_radius {self.head_radius!r} m is outside (0.005, 0.04) m")
+        for name in ("cup_inclination_deg", "cup_anteversion_deg"):
+            if not (np.isfinite(getattr(self, name)) and -90.0 <= getattr(self, name) <= 90.0):
+                raise ValueError(f"{name} {getattr(self, name)!r} is outside [-90, 90] degrees")
+
+
+def cup_axis_in_pelvis(inclination_deg: float, anteversion_deg: float, side: str) -> np.ndarray:
+    """Unit cup axis (out of the opening) in the pelvis frame (x anterior, y superior, z right), radiographic."""
+    inc, av = np.radians(inclination_deg), np.radians(anteversion_deg)
+    lateral = 1.0 if side == "r" else -1.0
+    return np.array([np.sin(av), -np.cos(av) * np.cos(inc), lateral * np.cos(av) * np.sin(inc)])
+
+
+def _add_implant_sites(spec: mujoco.MjSpec, implant: ImplantConfig) -> None:
+    pelvis = spec.body(PELVIS_BODY)
+    for side in SIDES:
+        femur = spec.body(f"femur_{side}")
+        femur.add_site(name=f"head_centre_{side}", pos=[0.0, 0.0, 0.0], size=[implant.head_radius, 0, 0],
+                       type=mujoco.mjtGeom.mjGEOM_SPHERE, group=4)
+        quat = np.zeros(4)
+        mujoco.mju_quatZ2Vec(quat, cup_axis_in_pelvis(implant.cup_inclination_deg, implant.cup_anteversion_deg,
+                                                     side))
+        pelvis.add_site(name=f"cup_{side}", pos=np.array(femur.pos, dtype=float), quat=quat,
+                        size=[implant.head_radius, 0, 0], type=mujoco.mjtGeom.mjGEOM_SPHERE, group=4)
+
+
+def _add_reaction_slides(spec: mujoco.MjSpec) -> None:
+    for joint, body in SLIDE_JOINTS:
+        b = spec.body(body)
+        for k, ax in enumerate(_AXES):
+            axis = np.zeros(3)
+            axis[k] = 1.0
+            b.add_joint(name=f"{joint}_reaction_{ax}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, pos=[0, 0, 0],
+                        limited=mujoco.mjtLimited.mjLIMITED_FALSE, damping=0.0, armature=0.0)
+    for j in spec.joints:
+        j.armature = 0.0
+
+
+def _compose(scale, implant: ImplantConfig, analysis: bool) -> mujoco.MjModel:
+    spec = load_myoleg_spec()
+    if scale is not None:
+        from .scaling import scale_spec
+
+        scale_spec(spec, scale)
+    _add_implant_sites(spec, implant)
+    if analysis:
+        _add_reaction_slides(spec)
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
+        return spec.compile()
+
+
+def _names(model: mujoco.MjModel, objtype: mujoco.mjtObj, count: int) -> tuple[str, ...]:
+    return tuple(mujoco.mj_id2name(model, objtype, i) or "" for i in range(count))
+
+
+def _rebuild(scale, implant):
+    return build_model(scale=scale, implant=implant)
+
+
+@dataclass(frozen=True, eq=False)
+class MskModel:
+    """The compiled model with checked look-ups and the knee coupling. Build with :func:`build_model`.
+
+    Pickles by its building parameters (rebuilt on unpickle, ~0.5 s), so sweeps can ship it to workers.
+    """
+
+    model: mujoco.MjModel
+    analysis_model: mujoco.MjModel
+    scale: object | None
+    implant: ImplantConfig
+    coordinate_names: tuple[str, ...]
+    muscle_names: tuple[str, ...]
+    _cache: dict = field(default_factory=dict, repr=False)
+
+    def __reduce__(self):
+        return (_rebuild, (self.scale, self.implant))
+
+    # ---------------------------------------------------------------- names
+    def _id(self, objtype: mujoco.mjtObj, kind: str, name: str, model: mujoco.MjModel | None = None) -> int:
+        m = self.model if model is None else model
+        i = mujoco.mj_name2id(m, objtype, name)
+        if i < 0:
+            count = {"body": m.nbody, "joint": m.njnt, "site": m.nsite, "actuator": m.nu, "tendon": m.ntendon}[kind]
+            raise UnknownNameError(kind, name, [s for s in _names(m, objtype, count) if s])
+        return i
+
+    def body_id(self, name: str, *, analysis: bool = False) -> int:
+        return self._id(mujoco.mjtObj.mjOBJ_BODY, "body", name, self.analysis_model if analysis else None)
+
+    def joint_id(self, name: str, *, analysis: bool = False) -> int:
+        return self._id(mujoco.mjtObj.mjOBJ_JOINT, "joint", name, self.analysis_model if analysis else None)
+
+    def site_id(self, name: str, *, analysis: bool = False) -> int:
+        return self._id(mujoco.mjtObj.mjOBJ_SITE, "site", name, self.analysis_model if analysis else None)
+
+    def muscle_id(self, name: str) -> int:
+        try:
+            return self.muscle_names.index(name)
+        except ValueError:
+            raise UnknownNameError("muscle", name, self.muscle_names) from None
+
+    def coordinate_index(self, name: str) -> int:
+        try:
+            return self.coordinate_names.index(name)
+        except ValueError:
+            raise UnknownCoordinateError(name, self.coordinate_names) from None
+
+    # ---------------------------------------------------------------- mass
+    @property
+    def mass(self) -> float:
+        """[kg] total mass."""
+        return float(self.model.body_subtreemass[0])
+
+    @property
+    def weight(self) -> float:
+        """[N] body weight, mass * |gravity|."""
+        return self.mass * float(np.linalg.norm(self.model.opt.gravity))
+
+    def hip_centre_in_pelvis(self, side: str) -> np.ndarray:
+        """[m] hip joint centre (femur body origin) in the pelvis frame, shape (3,)."""
+        return np.array(self.model.body_pos[self.body_id(f"femur_{_check_side(side)}")], dtype=float)
+
+    # ---------------------------------------------------------------- coupling
+    @property
+    def dof_names(self) -> tuple[str, ...]:
+        """Names of the 20 independent dofs: the six root dofs then the coordinates."""
+        return ROOT_DOF_NAMES + self.coordinate_names
+
+    def _coupling(self) -> dict:
+        if "coupling" in self._cache:
+            return self._cache["coupling"]
+        m = self.model
+        dep_q, dep_v, indep_col, coef, y0, x0, names = [], [], [], [], [], [], []
+        for e in range(m.neq):
+            if m.eq_type[e] != mujoco.mjtEq.mjEQ_JOINT or m.eq_obj2id[e] < 0:
+                continue
+            jd, ji = int(m.eq_obj1id[e]), int(m.eq_obj2id[e])
+            ind_name = m.joint(ji).name
+            names.append(m.joint(jd).name)
+            dep_q.append(m.jnt_qposadr[jd])
+            dep_v.append(m.jnt_dofadr[jd])
+            indep_col.append(6 + self.coordinate_index(ind_name))
+            coef.append(np.array(m.eq_data[e, :5], dtype=float))
+            y0.append(m.qpos0[m.jnt_qposadr[jd]])
+            x0.append(m.qpos0[m.jnt_qposadr[ji]])
+        coord_j = [self.joint_id(n) for n in self.coordinate_names]
+        c = dict(dep_q=np.array(dep_q), dep_v=np.array(dep_v), indep_col=np.array(indep_col),
+                 coef=np.array(coef), y0=np.array(y0), x0=np.array(x0), dep_names=tuple(names),
+                 coord_q=np.array([m.jnt_qposadr[j] for j in coord_j]),
+                 coord_v=np.array([m.jnt_dofadr[j] for j in coord_j]),
+                 root_q=int(m.jnt_qposadr[self.joint_id(ROOT_JOINT)]),
+                 root_v=int(m.jnt_dofadr[self.joint_id(ROOT_JOINT)]))
+        self._cache["coupling"] = c
+        return c
+
+    @property
+    def dependent_names(self) -> tuple[str, ...]:
+        return self._coupling()["dep_names"]
+
+    def dependent(self, coords: np.ndarray, order: int = 0) -> np.ndarray:
+        """Dependent dof values (order 0) or their derivatives d^order q_dep / d q_indep^order, shape (n, n_dep).
+
+        coords: [rad or m], shape (n, 14), in :attr:`coordinate_names` order.
+        """
+        c = self._coupling()
+        x = np.atleast_2d(coords)[:, c["indep_col"] - 6] - c["x0"]
+        a = c["coef"]
+        if order == 0:
+            return c["y0"] + sum(a[:, k] * x**k for k in range(5))
+        if order == 1:
+            return sum(k * a[:, k] * x ** (k - 1) for k in range(1, 5))
+        if order == 2:
+            return sum(k * (k - 1) * a[:, k] * x ** (k - 2) for k in range(2, 5))
+        raise ValueError(f"order must be 0, 1 or 2, got {order}")
+
+    def full_qpos(self, root_qpos: np.ndarray, coords: np.ndarray) -> np.ndarray:
+        """qpos, shape (n, nq), from the root pose (n, 7) (MuJoCo free-joint layout) and the coordinates (n, 14)."""
+        c = self._coupling()
+        coords = np.atleast_2d(coords)
+        q = np.tile(self.model.qpos0, (coords.shape[0], 1))
+        q[:, c["root_q"]:c["root_q"] + 7] = root_qpos
+        q[:, c["coord_q"]] = coords
+        q[:, c["dep_q"]] = self.dependent(coords)
+        return q
+
+    def coupling_matrix(self, coords: np.ndarray) -> np.ndarray:
+        """G = d qvel_full / d qvel_indep, shape (n, nv, 20) (independent order: :attr:`dof_names`)."""
+        c = self._coupling()
+        coords = np.atleast_2d(coords)
+        g = np.zeros((coords.shape[0], self.model.nv, 20))
+        g[:, c["root_v"] + np.arange(6), np.arange(6)] = 1.0
+        g[:, c["coord_v"], 6 + np.arange(len(self.coordinate_names))] = 1.0
+        g[:, c["dep_v"], c["indep_col"]] = self.dependent(coords, 1)
+        return g
+
+    def full_qvel_qacc(self, coords, root_vel, coord_vel, root_acc, coord_acc) -> tuple[np.ndarray, np.ndarray]:
+        """Full qvel, qacc (n, nv) from independent velocities/accelerations (chain rule through the coupling)."""
+        c = self._coupling()
+        coords = np.atleast_2d(coords)
+        n = coords.shape[0]
+        qv, qa = np.zeros((n, self.model.nv)), np.zeros((n, self.model.nv))
+        qv[:, c["root_v"]:c["root_v"] + 6], qa[:, c["root_v"]:c["root_v"] + 6] = root_vel, root_acc
+        qv[:, c["coord_v"]], qa[:, c["coord_v"]] = coord_vel, coord_acc
+        xd, xdd = np.atleast_2d(coord_vel)[:, c["indep_col"] - 6], np.atleast_2d(coord_acc)[:, c["indep_col"] - 6]
+        d1, d2 = self.dependent(coords, 1), self.dependent(coords, 2)
+        qv[:, c["dep_v"]] = d1 * xd
+        qa[:, c["dep_v"]] = d1 * xdd + d2 * xd**2
+        return qv, qa
+
+    # ---------------------------------------------------------------- analysis model maps
+    def analysis_index(self) -> dict:
+        """Index maps from the base model to the analysis model: qpos (nq,), dof (nv,), hip slide dofs."""
+        if "analysis" in self._cache:
+            return self._cache["analysis"]
+        m, a = self.model, self.analysis_model
+        qmap, vmap = np.zeros(m.nq, int), np.zeros(m.nv, int)
+        for j in range(m.njnt):
+            ja = self.joint_id(m.joint(j).name, analysis=True)
+            nq = {0: 7, 1: 4}.get(int(m.jnt_type[j]), 1)
+            nd = {0: 6, 1: 3}.get(int(m.jnt_type[j]), 1)
+            qmap[m.jnt_qposadr[j]:m.jnt_qposadr[j] + nq] = a.jnt_qposadr[ja] + np.arange(nq)
+            vmap[m.jnt_dofadr[j]:m.jnt_dofadr[j] + nd] = a.jnt_dofadr[ja] + np.arange(nd)
+        rxn = {name: np.array([a.jnt_dofadr[self.joint_id(f"{name}_reaction_{ax}", analysis=True)] for ax in _AXES])
+               for name, _ in SLIDE_JOINTS}
+        out = dict(qpos=qmap, dof=vmap, reaction=rxn, reaction_body={n: b for n, b in REACTION_JOINTS})
+        self._cache["analysis"] = out
+        return out
+
+    def muscles_crossing(self, joint: str) -> tuple[str, ...]:
+        """Muscles whose path has points both inside and outside the child subtree of ``hip_r/l`` or ``knee_r/l``."""
+        bodies = dict(REACTION_JOINTS)
+        if joint not in bodies:
+            raise UnknownNameError("joint reaction", joint, tuple(bodies))
+        m = self.model
+        sub = _subtree(m, self.body_id(bodies[joint]))
+        out = []
+        for i, name in enumerate(self.muscle_names):
+            t = m.actuator_trnid[i, 0]
+            inside = set()
+            for w in range(m.tendon_adr[t], m.tendon_adr[t] + m.tendon_num[t]):
+                if m.wrap_type[w] == mujoco.mjtWrap.mjWRAP_SITE:
+                    inside.add(bool(sub[m.site_bodyid[m.wrap_objid[w]]]))
+            if inside == {True, False}:
+                out.append(name)
+        return tuple(out)
+
+
+def _subtree(m: mujoco.MjModel, root: int) -> np.ndarray:
+    """Boolean mask over bodies: True for ``root`` and its descendants."""
+    mask = np.zeros(m.nbody, bool)
+    for b in range(m.nbody):
+        k = b
+        while k > 0 and k != root:
+            k = m.body_parentid[k]
+        mask[b] = k == root
+    return mask
+
+
+def _check_side(side: str) -> str:
+    if side not in SIDES:
+        raise ValueError(f"side must be 'r' or 'l', got {side!r}")
+    return side
+
+
+def build_model(*, scale=None, implant: ImplantConfig | None = None) -> MskModel:
+    """Compose MyoLeg + project pieces. ``scale``: :class:`msk.scaling.SubjectScale` or None (generic model)."""
+    implant = ImplantConfig() if implant is None else implant
+    model = _compose(scale, implant, analysis=False)
+    analysis = _compose(scale, implant, analysis=True)
+    coords = tuple(f"{c}_{s}" for s in SIDES for c in _COORDS_PER_SIDE)
+    muscles = _names(model, mujoco.mjtObj.mjOBJ_ACTUATOR, model.nu)
+    mm = MskModel(model, analysis, scale, implant, coords, muscles)
+    for n in coords:
+        mm.joint_id(n)
+        mm.joint_id(n, analysis=True)
+    mm._coupling()
+    mm.analysis_index()
+    return mm
+
+
+@functools.lru_cache(maxsize=1)
+def default_model() -> MskModel:
+    """The generic (unscaled) model with the default implant, built once per process and shared."""
+    return build_model()
