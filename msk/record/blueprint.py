@@ -1,0 +1,67 @@
+"""The replay's viewer layout (rerun blueprint), and the generator of the shipped ``assets/replay_blueprint.rbl``.
+
+Layout: the 3-D scene on the left; on the right, tabs of time-series plots (hip force %BW, pressure MPa, contact
+area %, reserves and residual, all series) above the summary text. The time panel starts on ``cycle_pct``.
+
+Regenerate the shipped file with ``python scripts/write_blueprint.py`` (writes assets/replay_blueprint.rbl).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from pathlib import Path
+
+import rerun.blueprint as rrb
+
+from ..io.atomic import atomic_path
+from .rerun_log import ENTITY_HIP_FORCE_PLOT, ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD
+
+__all__ = ["replay_blueprint", "write_blueprint", "DEFAULT_BLUEPRINT_PATH", "main"]
+
+DEFAULT_BLUEPRINT_PATH = Path(__file__).resolve().parents[2] / "assets" / "replay_blueprint.rbl"
+
+
+def replay_blueprint() -> rrb.Blueprint:
+    """The blueprint sent with every replay (entity paths as documented in :mod:`msk.record.rerun_log`)."""
+    plots = rrb.Tabs(
+        rrb.TimeSeriesView(name="Hip force (%BW)", origin=f"/{ENTITY_HIP_FORCE_PLOT}"),
+        rrb.TimeSeriesView(name="Pressure (MPa)", origin=f"/{ENTITY_PLOTS}/pressure_mpa"),
+        rrb.TimeSeriesView(name="Contact area (%)", origin=f"/{ENTITY_PLOTS}/contact_area_pct"),
+        rrb.TimeSeriesView(
+            name="Reserves and residual",
+            origin=f"/{ENTITY_PLOTS}",
+            contents=["$origin/reserves/**", "$origin/residual/**"],
+        ),
+        rrb.TimeSeriesView(name="All series", origin=f"/{ENTITY_PLOTS}"),
+        active_tab=0,
+    )
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial3DView(name="Hip replay", origin=f"/{ENTITY_WORLD}"),
+            rrb.Vertical(plots, rrb.TextDocumentView(name="Summary", origin=f"/{ENTITY_SUMMARY}"), row_shares=[3, 1]),
+            column_shares=[3, 2],
+        ),
+        rrb.TimePanel(timeline="cycle_pct"),
+        collapse_panels=False,
+    )
+
+
+def write_blueprint(
+    path: str | os.PathLike[str] = DEFAULT_BLUEPRINT_PATH, *, application_id: str = "hipcontact"
+) -> Path:
+    """Write :func:`replay_blueprint` as an ``.rbl`` file (atomically); returns the path."""
+    with atomic_path(path) as tmp:
+        replay_blueprint().save(application_id, tmp)
+    return Path(path)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description="Write the hip-contact replay blueprint (.rbl).")
+    parser.add_argument("path", nargs="?", default=str(DEFAULT_BLUEPRINT_PATH))
+    parser.add_argument("--application-id", default="hipcontact")
+    args = parser.parse_args(argv)
+    out = write_blueprint(args.path, application_id=args.application_id)
+    print(f"wrote {out} ({out.stat().st_size} bytes)")
+    return 0
+

@@ -1,0 +1,105 @@
+"""Benchmark: size and time of a full gait replay at the real sizes (targets: <= 20 MB, <= 1 s added run time).
+
+201 frames; MyoLeg's bone meshes and its 80 muscle paths (from the compiled model, hip and knee swinging);
+a 22 752-face hemispherical liner with a moving cosine-cap pressure field; the standard scalar series.
+Prints the time of scene extraction (MuJoCo), of ``record_replay`` and the .rrd size, for both colourings.
+
+    python scripts/bench_replay.py [--frames 201] [--out /tmp/bench_replay]
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+import time
+import warnings
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from msk.model import load_myoleg_spec
+from msk.record.mujoco_scene import extract_scene
+from msk.record.rerun_log import record_replay
+
+
+def hemisphere(radius_m: float = 0.016, n_lat: int = 79, n_lon: int = 144) -> tuple[np.ndarray, np.ndarray]:
+    """Lat-long hemisphere (pole down, -z), 2 * n_lat * n_lon faces (22 752 by default); pole vertices repeated."""
+    theta = np.linspace(0.0, np.pi / 2, n_lat + 1)
+    phi = np.linspace(0.0, 2 * np.pi, n_lon, endpoint=False)
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    v = radius_m * np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), -np.cos(t)], axis=-1).reshape(-1, 3)
+    idx = np.arange((n_lat + 1) * n_lon).reshape(n_lat + 1, n_lon)
+    a, b = idx[:-1], np.roll(idx, -1, axis=1)[:-1]
+    c, d = idx[1:], np.roll(idx, -1, axis=1)[1:]
+    f = np.concatenate([np.stack([a, c, b], -1).reshape(-1, 3), np.stack([b, c, d], -1).reshape(-1, 3)])
+    return v, f
+
+
+def gait_like_qpos(model: mujoco.MjModel, n: int) -> np.ndarray:
+    qpos = np.tile(model.qpos0, (n, 1))
+    s = np.linspace(0.0, 2 * np.pi, n)
+    for name, amp, off in (("hip_flexion_r", 0.45, 0.1), ("hip_flexion_l", -0.45, 0.1), ("knee_angle_r", 0.5, 0.6),
+                           ("knee_angle_l", -0.5, 0.6), ("hip_adduction_r", 0.08, 0.0)):
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if j < 0:
+            continue
+        lo, hi = model.jnt_range[j] if model.jnt_limited[j] else (-np.inf, np.inf)
+        qpos[:, model.jnt_qposadr[j]] = np.clip(off + amp * np.sin(s), lo, hi)
+    return qpos
+
+
+def synthetic_pressure_pa(vertices, faces, n: int, peak_pa: float = 12e6) -> np.ndarray:
+    centre = vertices[faces].mean(axis=1)
+    u = centre / np.linalg.norm(centre, axis=1, keepdims=True)
+    s = np.linspace(0.0, 1.0, n)
+    load = np.stack([0.35 * np.sin(2 * np.pi * s), 0.25 * np.cos(2 * np.pi * s), -np.ones(n)], axis=-1)
+    load /= np.linalg.norm(load, axis=1, keepdims=True)
+    cos_g = u @ load.T  # (f, n)
+    amp = 0.3 + 0.7 * np.abs(np.sin(2 * np.pi * s))
+    return (np.clip(cos_g - 0.35, 0.0, None) / 0.65).T * peak_pa * amp[:, None]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=201)
+    parser.add_argument("--out", type=Path, default=None, help="folder for the .rrd files (default: a temp dir)")
+    args = parser.parse_args(argv)
+    n = args.frames
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
+        model = load_myoleg_spec().compile()
+    t0 = time.perf_counter()
+    bodies, muscles = extract_scene(model, gait_like_qpos(model, n), np.random.default_rng(0).random((n, model.nu)))
+    t_extract = time.perf_counter() - t0
+    n_vert = sum(len(m.vertices) for m in bodies.meshes)
+    n_face = sum(len(m.faces) for m in bodies.meshes)
+    print(f"scene: {len(bodies.meshes)} bone meshes ({n_vert} vertices, {n_face} faces) on {len(bodies.names)} bodies,"
+          f" {len(muscles.names)} muscle paths (max {muscles.points.shape[2]} points); extraction {t_extract:.3f} s")
+
+    vertices, faces = hemisphere()
+    pressure = synthetic_pressure_pa(vertices, faces, n)
+    time_s = np.linspace(0.0, 1.1, n)
+    cycle = np.linspace(0.0, 100.0, n)
+    wave = np.sin(2 * np.pi * cycle / 100)
+    hip_bw = np.stack([40 * np.sin(np.pi * cycle / 100), np.full(n, -30.0), -250 - 100 * wave], axis=1)
+    head = bodies.world_position[:, bodies.names.index("femur_r")]
+    area = (pressure > 0).mean(axis=1) * 100
+    scalars = {"pressure_mpa/peak": pressure.max(axis=1) / 1e6, "pressure_mpa/mean": pressure.mean(axis=1) / 1e6,
+               "contact_area_pct": area, "residual/force_rel": np.full(n, 1e-9)}
+    scalars.update({f"reserves/coord{i}": np.zeros(n) for i in range(20)})
+    out_dir = args.out or Path(tempfile.mkdtemp(prefix="bench_replay_"))
+    for coloring in ("face", "vertex"):
+        path = out_dir / f"replay_{coloring}.rrd"
+        t0 = time.perf_counter()
+        record_replay(path, time=time_s, cycle_percent=cycle, bodies=bodies, muscles=muscles, hip_force_bw=hip_bw,
+                      hip_force_origin=head, contact_mesh=(vertices, faces), face_pressure_pa=pressure,
+                      pressure_coloring=coloring, scalars=scalars, summary_markdown="# Benchmark replay")
+        dt = time.perf_counter() - t0
+        print(f"record_replay[{coloring}]: {dt:.3f} s, {path.stat().st_size / 1e6:.2f} MB "
+              f"({n} frames, liner {len(faces)} faces) -> {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
