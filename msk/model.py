@@ -7,9 +7,9 @@ reactions (see :mod:`msk.joint_reaction`): the same model with three virtual sli
 hip hinges of each femur (femur-frame axes, at the hip centre, zero displacement), and with dof armature
 removed (a simulation stabiliser, not anatomy).
 
-Independent degrees of freedom (20): the free joint's six dofs (``root_tx, root_ty, root_tz``: world-frame
-translation of the ``Full Body`` origin; ``root_rx, root_ry, root_rz``: angular velocity in the ``Full Body``
-frame, MuJoCo's convention) followed by the 14 joint coordinates in :attr:`MskModel.coordinate_names`.
+Independent degrees of freedom (20 for MyoLeg): the free joint's six dofs (``root_tx, root_ty, root_tz``:
+world-frame translation of the ``Full Body`` origin; ``root_rx, root_ry, root_rz``: angular velocity in the
+``Full Body`` frame, MuJoCo's convention) followed by the 14 joint coordinates in :attr:`MskModel.coordinate_names`.
 """
 
 from __future__ import annotations
@@ -23,7 +23,8 @@ import numpy as np
 
 from .errors import UnknownCoordinateError, UnknownNameError
 
-__all__ = ["load_myoleg_spec", "build_model", "default_model", "MskModel", "ImplantConfig", "ROOT_DOF_NAMES", "SIDES"]
+__all__ = ["load_myoleg_spec", "build_model", "model_from_xml", "default_model", "MskModel", "ImplantConfig",
+           "cup_axis_in_pelvis", "ROOT_DOF_NAMES", "SIDES"]
 
 MYOLEG_NAME = "myolegs"
 ROOT_JOINT = "root"
@@ -94,6 +95,8 @@ def _add_implant_sites(spec: mujoco.MjSpec, implant: ImplantConfig) -> None:
 def _add_reaction_slides(spec: mujoco.MjSpec) -> None:
     for joint, body in SLIDE_JOINTS:
         b = spec.body(body)
+        if b is None:
+            continue
         for k, ax in enumerate(_AXES):
             axis = np.zeros(3)
             axis[k] = 1.0
@@ -103,25 +106,36 @@ def _add_reaction_slides(spec: mujoco.MjSpec) -> None:
         j.armature = 0.0
 
 
-def _compose(scale, implant: ImplantConfig, analysis: bool) -> mujoco.MjModel:
+def _compile(spec: mujoco.MjSpec, analysis: bool) -> mujoco.MjModel:
+    if analysis:
+        _add_reaction_slides(spec)
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
+        m = spec.compile()
+    if analysis:
+        # inverse dynamics on the bones only: no constraints (knee equalities, limits, contacts), springs, dampers
+        m.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_CONSTRAINT | mujoco.mjtDisableBit.mjDSBL_SPRING
+                                  | mujoco.mjtDisableBit.mjDSBL_DAMPER)
+    return m
+
+
+def _myoleg_spec(scale, implant: ImplantConfig) -> mujoco.MjSpec:
     spec = load_myoleg_spec()
     if scale is not None:
         from .scaling import scale_spec
 
         scale_spec(spec, scale)
     _add_implant_sites(spec, implant)
-    if analysis:
-        _add_reaction_slides(spec)
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
-        return spec.compile()
+    return spec
 
 
 def _names(model: mujoco.MjModel, objtype: mujoco.mjtObj, count: int) -> tuple[str, ...]:
     return tuple(mujoco.mj_id2name(model, objtype, i) or "" for i in range(count))
 
 
-def _rebuild(scale, implant):
+def _rebuild(scale, implant, xml):
+    if xml is not None:
+        return model_from_xml(xml)
     return build_model(scale=scale, implant=implant)
 
 
@@ -138,10 +152,11 @@ class MskModel:
     implant: ImplantConfig
     coordinate_names: tuple[str, ...]
     muscle_names: tuple[str, ...]
+    xml: str | None = None
     _cache: dict = field(default_factory=dict, repr=False)
 
     def __reduce__(self):
-        return (_rebuild, (self.scale, self.implant))
+        return (_rebuild, (self.scale, self.implant, self.xml))
 
     # ---------------------------------------------------------------- names
     def _id(self, objtype: mujoco.mjtObj, kind: str, name: str, model: mujoco.MjModel | None = None) -> int:
@@ -191,7 +206,7 @@ class MskModel:
     # ---------------------------------------------------------------- coupling
     @property
     def dof_names(self) -> tuple[str, ...]:
-        """Names of the 20 independent dofs: the six root dofs then the coordinates."""
+        """Names of the independent dofs (20 for MyoLeg): the six root dofs then the coordinates."""
         return ROOT_DOF_NAMES + self.coordinate_names
 
     def _coupling(self) -> dict:
@@ -212,10 +227,11 @@ class MskModel:
             y0.append(m.qpos0[m.jnt_qposadr[jd]])
             x0.append(m.qpos0[m.jnt_qposadr[ji]])
         coord_j = [self.joint_id(n) for n in self.coordinate_names]
-        c = dict(dep_q=np.array(dep_q), dep_v=np.array(dep_v), indep_col=np.array(indep_col),
-                 coef=np.array(coef), y0=np.array(y0), x0=np.array(x0), dep_names=tuple(names),
-                 coord_q=np.array([m.jnt_qposadr[j] for j in coord_j]),
-                 coord_v=np.array([m.jnt_dofadr[j] for j in coord_j]),
+        c = dict(dep_q=np.array(dep_q, dtype=int), dep_v=np.array(dep_v, dtype=int),
+                 indep_col=np.array(indep_col, dtype=int), coef=np.array(coef, dtype=float).reshape(-1, 5),
+                 y0=np.array(y0, dtype=float), x0=np.array(x0, dtype=float), dep_names=tuple(names),
+                 coord_q=np.array([m.jnt_qposadr[j] for j in coord_j], dtype=int),
+                 coord_v=np.array([m.jnt_dofadr[j] for j in coord_j], dtype=int),
                  root_q=int(m.jnt_qposadr[self.joint_id(ROOT_JOINT)]),
                  root_v=int(m.jnt_dofadr[self.joint_id(ROOT_JOINT)]))
         self._cache["coupling"] = c
@@ -236,9 +252,9 @@ class MskModel:
         if order == 0:
             return c["y0"] + sum(a[:, k] * x**k for k in range(5))
         if order == 1:
-            return sum(k * a[:, k] * x ** (k - 1) for k in range(1, 5))
+            return sum((k * a[:, k] * x ** (k - 1) for k in range(1, 5)), np.zeros_like(x))
         if order == 2:
-            return sum(k * (k - 1) * a[:, k] * x ** (k - 2) for k in range(2, 5))
+            return sum((k * (k - 1) * a[:, k] * x ** (k - 2) for k in range(2, 5)), np.zeros_like(x))
         raise ValueError(f"order must be 0, 1 or 2, got {order}")
 
     def full_qpos(self, root_qpos: np.ndarray, coords: np.ndarray) -> np.ndarray:
@@ -252,10 +268,10 @@ class MskModel:
         return q
 
     def coupling_matrix(self, coords: np.ndarray) -> np.ndarray:
-        """G = d qvel_full / d qvel_indep, shape (n, nv, 20) (independent order: :attr:`dof_names`)."""
+        """G = d qvel_full / d qvel_indep, shape (n, nv, n_dof) (independent order: :attr:`dof_names`)."""
         c = self._coupling()
         coords = np.atleast_2d(coords)
-        g = np.zeros((coords.shape[0], self.model.nv, 20))
+        g = np.zeros((coords.shape[0], self.model.nv, len(self.dof_names)))
         g[:, c["root_v"] + np.arange(6), np.arange(6)] = 1.0
         g[:, c["coord_v"], 6 + np.arange(len(self.coordinate_names))] = 1.0
         g[:, c["dep_v"], c["indep_col"]] = self.dependent(coords, 1)
@@ -289,7 +305,7 @@ class MskModel:
             qmap[m.jnt_qposadr[j]:m.jnt_qposadr[j] + nq] = a.jnt_qposadr[ja] + np.arange(nq)
             vmap[m.jnt_dofadr[j]:m.jnt_dofadr[j] + nd] = a.jnt_dofadr[ja] + np.arange(nd)
         rxn = {name: np.array([a.jnt_dofadr[self.joint_id(f"{name}_reaction_{ax}", analysis=True)] for ax in _AXES])
-               for name, _ in SLIDE_JOINTS}
+               for name, body in SLIDE_JOINTS if mujoco.mj_name2id(a, mujoco.mjtObj.mjOBJ_BODY, body) >= 0}
         out = dict(qpos=qmap, dof=vmap, reaction=rxn, reaction_body={n: b for n, b in REACTION_JOINTS})
         self._cache["analysis"] = out
         return out
@@ -330,20 +346,40 @@ def _check_side(side: str) -> str:
     return side
 
 
-def build_model(*, scale=None, implant: ImplantConfig | None = None) -> MskModel:
-    """Compose MyoLeg + project pieces. ``scale``: :class:`msk.scaling.SubjectScale` or None (generic model)."""
-    implant = ImplantConfig() if implant is None else implant
-    model = _compose(scale, implant, analysis=False)
-    analysis = _compose(scale, implant, analysis=True)
-    coords = tuple(f"{c}_{s}" for s in SIDES for c in _COORDS_PER_SIDE)
+def _finish(model, analysis, scale, implant, coords, xml) -> MskModel:
     muscles = _names(model, mujoco.mjtObj.mjOBJ_ACTUATOR, model.nu)
-    mm = MskModel(model, analysis, scale, implant, coords, muscles)
+    mm = MskModel(model, analysis, scale, implant, tuple(coords), muscles, xml)
+    mm.joint_id(ROOT_JOINT)
     for n in coords:
         mm.joint_id(n)
         mm.joint_id(n, analysis=True)
     mm._coupling()
     mm.analysis_index()
     return mm
+
+
+def build_model(*, scale=None, implant: ImplantConfig | None = None) -> MskModel:
+    """Compose MyoLeg + project pieces. ``scale``: :class:`msk.scaling.SubjectScale` or None (generic model)."""
+    implant = ImplantConfig() if implant is None else implant
+    model = _compile(_myoleg_spec(scale, implant), analysis=False)
+    analysis = _compile(_myoleg_spec(scale, implant), analysis=True)
+    coords = tuple(f"{c}_{s}" for s in SIDES for c in _COORDS_PER_SIDE)
+    return _finish(model, analysis, scale, implant, coords, None)
+
+
+def model_from_xml(xml: str) -> MskModel:
+    """An :class:`MskModel` from MJCF text (tests, small examples).
+
+    The MJCF needs a free joint named ``root``; its coordinates are every 1-dof joint that is not the dependent
+    side of a joint equality; bodies ``femur_r``/``femur_l``, when present, get the hip reaction slides.
+    """
+    model = _compile(mujoco.MjSpec.from_string(xml), analysis=False)
+    analysis = _compile(mujoco.MjSpec.from_string(xml), analysis=True)
+    dependent = {int(model.eq_obj1id[e]) for e in range(model.neq) if model.eq_type[e] == mujoco.mjtEq.mjEQ_JOINT}
+    coords = tuple(model.joint(j).name for j in range(model.njnt)
+                   if int(model.jnt_type[j]) in (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+                   and j not in dependent)
+    return _finish(model, analysis, None, ImplantConfig(), coords, xml)
 
 
 @functools.lru_cache(maxsize=1)
