@@ -74,8 +74,9 @@ def lowpass(values, sample_rate: float, cutoff_hz: float, *, order: int = 4, axi
     """Zero-lag Butterworth low-pass of ``values`` along ``axis`` (``sosfiltfilt``; amplitude ``|H|^2``).
 
     sample_rate: [Hz]; cutoff_hz: [Hz], design cut-off of one pass, 0 < cutoff_hz < sample_rate / 2.
-    The ends are padded by odd reflection over ~3 filter time constants (``3 fs / fc`` samples, at most n - 1),
-    which keeps the end values and slopes instead of pulling them toward zero.
+    The straight line through the first and last samples is removed before and restored after filtering, and the
+    ends are padded by odd reflection over ``3 fs / fc`` samples (at most n - 1): end values are kept, and a
+    linear signal is returned unchanged.
     """
     x = np.asarray(values, dtype=np.float64)
     fs, fc = float(sample_rate), float(cutoff_hz)
@@ -88,7 +89,13 @@ def lowpass(values, sample_rate: float, cutoff_hz: float, *, order: int = 4, axi
         raise ValueError(f"need at least 4 samples to filter, got {n}")
     sos = sps.butter(int(order), fc, btype="low", fs=fs, output="sos")
     padlen = min(n - 1, max(3 * (2 * len(sos) + 1), int(math.ceil(3.0 * fs / fc))))
-    return sps.sosfiltfilt(sos, x, axis=axis, padtype="odd", padlen=padlen)
+    # The line through the end samples passes the filter unchanged (unit DC gain, zero phase); removing it first
+    # leaves a signal that starts and ends at zero, so the start-up transient of the padding is much smaller.
+    xm = np.moveaxis(x, axis, 0)
+    ramp = np.linspace(0.0, 1.0, n).reshape((n,) + (1,) * (xm.ndim - 1))
+    line = xm[:1] + ramp * (xm[-1:] - xm[:1])
+    out = sps.sosfiltfilt(sos, xm - line, axis=0, padtype="odd", padlen=padlen) + line
+    return np.moveaxis(out, 0, axis)
 
 
 def lowpass_gain(frequency_hz, cutoff_hz: float, *, order: int = 4) -> np.ndarray:

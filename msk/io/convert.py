@@ -12,6 +12,7 @@ pelvis_tx/ty/tz along ground x/y/z; offsets are identity. So
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import warnings
@@ -31,6 +32,8 @@ __all__ = [
     "MYOLEG_COORDINATES",
     "MYOLEG_BODIES",
     "PELVIS_COORDINATES",
+    "MYOLEG_RANGES",
+    "RANGE_MARGIN_RAD",
     "opensim_pelvis_rotation",
     "opensim_pelvis_angles",
     "motion_from_opensim",
@@ -46,6 +49,12 @@ MYOLEG_COORDINATES = tuple(f"{c}_{s}" for s in _SIDES for c in (
 #: MyoLeg bodies that an ExternalForce may be applied to.
 MYOLEG_BODIES = ("pelvis", "torso", *(f"{b}_{s}" for s in _SIDES
                                       for b in ("femur", "tibia", "patella", "talus", "calcn", "toes")))
+#: MyoLeg joint ranges [rad] (myo-sim 0.2.4 ``myolegs`` joint ``range``, equal to Rajagopal2016's coordinate ranges).
+MYOLEG_RANGES = {f"{c}_{s}": (math.radians(lo), math.radians(hi)) for s in _SIDES for c, (lo, hi) in {
+    "hip_flexion": (-30, 120), "hip_adduction": (-50, 30), "hip_rotation": (-40, 40), "knee_angle": (0, 120),
+    "ankle_angle": (-40, 30), "subtalar_angle": (-20, 20), "mtp_angle": (-30, 30)}.items()}
+#: How far [rad] data may leave a model range before import refuses them (IK results overshoot a little).
+RANGE_MARGIN_RAD = math.radians(10.0)
 PELVIS_COORDINATES = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz")
 #: |angle| above this [rad] is no human joint angle: the file is in degrees (or corrupt).
 _MAX_ANGLE_RAD = 3.5
@@ -119,6 +128,26 @@ def _angles_to_rad(table: OpenSimTable, in_degrees: bool | None, check: list[str
     return data, degrees
 
 
+def _check_ranges(table: OpenSimTable, data: np.ndarray, labels: list[str], ranges) -> None:
+    for label in labels:
+        if label not in ranges or _is_translation(label):
+            continue
+        lo, hi = ranges[label]
+        col = data[:, table.labels.index(label)]
+        excess = np.maximum(lo - col, col - hi)
+        k = int(np.argmax(excess))
+        if excess[k] <= RANGE_MARGIN_RAD:
+            continue
+        hint = ""
+        if label.startswith("knee_angle") and col[k] < lo:
+            hint = (" Gait2392 / Gait2354 files count knee flexion as negative, the Rajagopal-family models "
+                    "(MyoLeg) as positive: use IK results of a Rajagopal-type model.")
+        raise MotionFormatError(
+            f"{math.degrees(col[k]):.1f} deg is outside the model's range [{math.degrees(lo):.0f}, "
+            f"{math.degrees(hi):.0f}] deg by more than {math.degrees(RANGE_MARGIN_RAD):.0f} deg.{hint} "
+            "(coordinate_ranges=None skips this check)", path=table.path, line=table.line_of_row(k), column=label)
+
+
 def _xyz(table: OpenSimTable, cols, spec: ExternalForceSpec, kind: str, xml: str | None) -> np.ndarray:
     missing = [c for c in cols if not table.has(c)]
     if missing:
@@ -168,7 +197,9 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
                         filter_kinematics_hz: float | None = KINEMATICS_CUTOFF_HZ,
                         filter_grf_hz: float | None = GRF_CUTOFF_HZ, time_range: tuple[float, float] | None = None,
                         model_coordinates: tuple[str, ...] = MYOLEG_COORDINATES,
-                        model_bodies: tuple[str, ...] = MYOLEG_BODIES, name: str | None = None) -> Motion:
+                        model_bodies: tuple[str, ...] = MYOLEG_BODIES,
+                        coordinate_ranges: dict[str, tuple[float, float]] | None = MYOLEG_RANGES,
+                        name: str | None = None) -> Motion:
     """Build a :class:`Motion` (world frame, SI) from OpenSim tables. See :func:`load_opensim_motion`."""
     if (grf is None) != (external_loads is None):
         raise MotionFormatError("ground reactions need both the GRF table and the ExternalLoads file that names "
@@ -179,6 +210,8 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
     dropped = [c for c in labels if c not in model_coordinates and c not in PELVIS_COORDINATES]
     absent = [c for c in model_coordinates if c not in labels] + [c for c in PELVIS_COORDINATES if c not in labels]
     data, _ = _angles_to_rad(kinematics, in_degrees, kept + pelvis_present)
+    if coordinate_ranges is not None:
+        _check_ranges(kinematics, data, kept, coordinate_ranges)
     use = [labels.index(c) for c in kept + pelvis_present]
     q = np.zeros((kinematics.n_rows, len(labels)))
     q[:, use] = _filter(kinematics, data[:, use], filter_kinematics_hz, "kinematics")
@@ -231,7 +264,9 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
                         filter_kinematics_hz: float | None = KINEMATICS_CUTOFF_HZ,
                         filter_grf_hz: float | None = GRF_CUTOFF_HZ, time_range: tuple[float, float] | None = None,
                         model_coordinates: tuple[str, ...] = MYOLEG_COORDINATES,
-                        model_bodies: tuple[str, ...] = MYOLEG_BODIES, name: str | None = None) -> Motion:
+                        model_bodies: tuple[str, ...] = MYOLEG_BODIES,
+                        coordinate_ranges: dict[str, tuple[float, float]] | None = MYOLEG_RANGES,
+                        name: str | None = None) -> Motion:
     """Read OpenSim coordinates (+ optional GRF .mot and ExternalLoads .xml) into a world-frame :class:`Motion`.
 
     in_degrees: ``None`` follows the header's ``inDegrees`` (radians when absent); ``True`` / ``False`` override it.
@@ -242,6 +277,8 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
     grf_path: defaults to the ExternalLoads ``<datafile>`` (relative to the .xml) when only the .xml is given.
     model_coordinates: coordinates the model has (others are dropped; a :class:`MotionWarning` lists dropped and
         missing names once). model_bodies: valid ``applied_to_body`` names.
+    coordinate_ranges: ``name -> (low, high)`` [rad]; data beyond a range by more than ``RANGE_MARGIN_RAD``
+        raise :class:`MotionFormatError` (catches files of models with other sign conventions); ``None`` skips.
     """
     kin = read_opensim_table(kinematics_path)
     spec = read_external_loads(external_loads_path) if external_loads_path is not None else None
@@ -259,7 +296,8 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
     grf = read_opensim_table(grf_path) if grf_path is not None else None
     return motion_from_opensim(kin, grf, spec, in_degrees=in_degrees, filter_kinematics_hz=filter_kinematics_hz,
                                filter_grf_hz=filter_grf_hz, time_range=time_range,
-                               model_coordinates=model_coordinates, model_bodies=model_bodies, name=name)
+                               model_coordinates=model_coordinates, model_bodies=model_bodies,
+                               coordinate_ranges=coordinate_ranges, name=name)
 
 
 def opensim_tables_from_motion(motion: Motion) -> tuple[OpenSimTable, OpenSimTable | None,
