@@ -152,6 +152,12 @@ class SphereGap:
         object.__setattr__(self, "normals", nrm)
         object.__setattr__(self, "_pn", np.einsum("ij,ij->i", pts, nrm))
         object.__setattr__(self, "_pp", np.einsum("ij,ij->i", pts, pts))
+        object.__setattr__(self, "_pt", np.ascontiguousarray(pts.T))
+        object.__setattr__(self, "_nt", np.ascontiguousarray(nrm.T))
+        rc = float(np.mean(np.linalg.norm(pts, axis=1)))
+        radial = np.allclose(pts, -rc * nrm, rtol=0.0, atol=1e-12 * rc)
+        object.__setattr__(self, "_radial", rc if radial else 0.0)
+        object.__setattr__(self, "_ut", -self._nt if radial else None)
 
     @classmethod
     def for_bed(cls, bed: SpringBed, head_radius: float) -> SphereGap:
@@ -175,11 +181,41 @@ class SphereGap:
         jac[~hit] = 0.0
         return d, jac
 
+    def overlap_active_t(self, x, rotation=None):
+        """Solver fast path: (d (n,), indices of the springs with d > 0, their dd/dx TRANSPOSED (3, m)).
+
+        Works on contiguous (3, n) copies of points and normals (numpy is slow on (n, 3) inner axes).
+        """
+        x = np.asarray(x, dtype=float)
+        if self._radial > 0.0:  # points = Rc u, normals = -u: one matvec (u.x) gives everything
+            ux = x @ self._ut
+            disc = ux * ux + (self.radius**2 - x @ x)
+            s = np.sqrt(np.maximum(disc, 1e-300))
+            d = np.where(disc > 0.0, ux + s - self._radial, -self.radius)
+            on = d > 0.0
+            idx = np.flatnonzero(on)
+            ua, sa = np.compress(on, self._ut, axis=1), s[idx]
+            return d, idx, ua * (1.0 + ux[idx] / sa) - x[:, None] / sa
+        a = self._pn - x @ self._nt
+        w2 = self._pp - 2.0 * (x @ self._pt) + x @ x
+        disc = a * a - w2 + self.radius**2
+        hit = disc > 0.0
+        s = np.sqrt(np.where(hit, disc, 1.0))
+        d = np.where(hit, a + s, self.radius - np.sqrt(np.maximum(w2, 0.0)))
+        on = d > 0.0
+        idx = np.flatnonzero(on)
+        pa = np.compress(on, self._pt, axis=1)
+        na = np.compress(on, self._nt, axis=1)
+        sa = s[idx]
+        jac_t = (pa - x[:, None] - (d[idx] * na)) / sa
+        return d, idx, jac_t
+
     def overlap_along(self, x, direction):
         """Overlap of each spring measured along ``direction`` (unit, the load) instead of its normal [m] (n,).
 
         The literal liner-paper measure delta_i = N_Si + T - N_Ci: how far the head surface, on the line through
-        the spring point parallel to the load, lies beyond the spring point. Rays missing the head: -R.
+        the spring point parallel to the load, lies beyond the spring point (concentric, zero clearance, head
+        moved by T along the load: delta_i = T on every face the load looks at). Lines missing the head: -R.
         """
         x = np.asarray(x, dtype=float)
         e = np.asarray(direction, dtype=float)
@@ -187,7 +223,10 @@ class SphereGap:
         b = w @ e
         disc = b * b - (self._pp - 2.0 * (self.points @ x) + x @ x) + self.radius**2
         hit = disc > 0.0
-        return np.where(hit, -b + np.sqrt(np.where(hit, disc, 0.0)), -self.radius)
+        # measured along +e on faces looking along the load (n.e < 0), along -e on the others; the head-surface
+        # intersection nearest the spring point is the one that counts
+        sigma = np.where(self.normals @ e <= 0.0, 1.0, -1.0)
+        return np.where(hit, -sigma * b + np.sqrt(np.where(hit, disc, 0.0)), -self.radius)
 
 
 def check_forces(forces, n_frames_name="forces") -> np.ndarray:
@@ -203,20 +242,24 @@ def check_forces(forces, n_frames_name="forces") -> np.ndarray:
 
 
 class _State:
-    __slots__ = ("x", "d", "idx", "jac", "pa", "k", "energy", "r", "rn")
+    __slots__ = ("x", "d", "idx", "jt", "pa", "k", "energy", "r", "rn")
 
 
 def _evaluate(bed, gap, law, force, x, rotation) -> _State:
     st = _State()
-    d, jac = gap.overlap(x, rotation)
-    idx = np.flatnonzero(d > 0.0)
+    fast = getattr(gap, "overlap_active_t", None)
+    if fast is not None:
+        d, idx, jt = fast(x, rotation)
+    else:
+        d, jac = gap.overlap(x, rotation)
+        idx = np.flatnonzero(d > 0.0)
+        jt = np.ascontiguousarray(jac[idx].T)
     da, ha, aa = d[idx], bed.thickness[idx], bed.areas[idx]
     p, k = law.pressure(da, ha)
-    ja = jac[idx]
-    st.x, st.d, st.idx, st.jac = x, d, idx, ja
+    st.x, st.d, st.idx, st.jt = x, d, idx, jt
     st.pa, st.k = p * aa, k * aa
     st.energy = float(aa @ law.energy_density(da, ha)) - float(force @ x)
-    st.r = force - ja.T @ st.pa
+    st.r = force - st.jt @ st.pa
     st.rn = float(np.linalg.norm(st.r))
     return st
 
@@ -277,7 +320,7 @@ def solve_frame(
                 break
             st = _evaluate(bed, gap, law, force, xn, rotation)
             continue
-        H = (st.jac * st.k[:, None]).T @ st.jac
+        H = (st.jt * st.k) @ st.jt.T
         H += np.eye(3) * (1e-12 * np.trace(H) + 1e-300)
         dx = np.linalg.solve(H, st.r)
         slope = float(st.r @ dx)  # = -dPi/dalpha at alpha = 0, > 0
@@ -303,7 +346,7 @@ def solve_frame(
         )
     p = np.zeros(n)
     p[st.idx] = st.pa / bed.areas[st.idx]
-    return summarise_frame(bed, p, st.x, st.d, force, gradient_sum=-(st.jac.T @ st.pa), iterations=it, status=status)
+    return summarise_frame(bed, p, st.x, st.d, force, gradient_sum=-(st.jt @ st.pa), iterations=it, status=status)
 
 
 def solve_history(
@@ -316,12 +359,22 @@ def solve_history(
     tol: float = 1e-10,
     max_iter: int = 50,
     x0=None,
+    method: str = "newton_3d",
     progress: Callable[[int, int], None] | None = None,
 ) -> ContactSeries:
     """Solve every frame of forces [N] (n_frames, 3) (bearing frame, pushing the head in), warm-starting each.
 
     rotations: (n_frames, 3, 3) bearing_from_head or None. progress(i, n_frames) is called after each frame.
+    method: "newton_3d" (default, this module), or the liner paper's literal variants from contact.literal:
+    "literal_1d" (overlap along the load, 1-D translation) and "normal_1d" (overlap along normals, 1-D).
     """
+    if method in ("literal_1d", "normal_1d"):
+        from .literal import solve_history_1d
+
+        overlap = "load" if method == "literal_1d" else "normal"
+        return solve_history_1d(bed, gap, law, forces, overlap=overlap, progress=progress)
+    if method != "newton_3d":
+        raise ValueError(f"method must be 'newton_3d', 'literal_1d' or 'normal_1d', got {method!r}")
     f = check_forces(forces)
     if rotations is not None:
         rotations = np.asarray(rotations, dtype=float)

@@ -1,0 +1,73 @@
+"""The THA liner paper's literal solver, kept only to reproduce the paper and to measure its bias.
+
+Two departures from :mod:`contact.solver` (CONTACT_PHYSICS.md traps 1 and 2):
+  * ``overlap="load"``: each spring's overlap is measured along the load direction (delta_i = N_Si + T - N_Ci),
+    not along its surface normal; at zero clearance this makes the pressure uniform (peak -33 %);
+  * the head moves by a scalar T along the load only, and only the load-direction component of the force
+    balance is solved: sum_i p_i A_i (-n_i . e) = |F|. Sideways imbalance is left over and reported as the
+    residual |F + sum p A n| / |F| (it is large when the contact reaches the rim).
+``overlap="normal"`` keeps the 1-D translation but measures overlaps along the normals (trap 2 alone).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import brentq
+
+from .errors import LoadError
+from .series import ContactSeries, FrameSolution, SolveStatus, stack_frames, summarise_frame
+
+__all__ = ["solve_frame_1d", "solve_history_1d"]
+
+
+def solve_frame_1d(bed, gap, law, force, *, overlap: str = "load", frame: int | None = None) -> FrameSolution:
+    """One frame of the literal 1-D method. gap must be a SphereGap (overlap_along) for overlap="load"."""
+    if overlap not in ("load", "normal"):
+        raise ValueError(f"overlap must be 'load' or 'normal', got {overlap!r}")
+    where = f"frame {frame}" if frame is not None else "frame"
+    force = np.asarray(force, dtype=float).reshape(3)
+    if not np.all(np.isfinite(force)):
+        raise LoadError(f"{where}: force {force.tolist()} is not finite")
+    n = bed.n_springs
+    fmag = float(np.linalg.norm(force))
+    if fmag == 0.0:
+        d = gap.overlap(np.zeros(3))[0]
+        return summarise_frame(bed, np.zeros(n), np.zeros(3), d, force, status=SolveStatus.ZERO_LOAD)
+    e = force / fmag
+    proj = -(bed.normals @ e)
+
+    def overlaps(T):
+        x = T * e
+        return gap.overlap_along(x, e) if overlap == "load" else gap.overlap(x)[0]
+
+    def phi(T):
+        p, _ = law.pressure(overlaps(T), bed.thickness)
+        return float((p * bed.areas) @ proj) - fmag
+
+    hmin = float(bed.thickness.min())
+    lo, hi = 0.0, 1e-4 * hmin
+    while phi(hi) <= 0.0:
+        lo, hi = hi, 2.0 * hi
+        if lo > hmin:
+            raise LoadError(f"{where}: |F| = {fmag:.6g} N pushes the head through the layer (1-D literal method)")
+    T, info = brentq(phi, lo, hi, xtol=1e-18, rtol=1e-15, maxiter=300, full_output=True)
+    d = overlaps(T)
+    if np.any(d >= bed.thickness):
+        raise LoadError(f"{where}: |F| = {fmag:.6g} N pushes the head through the layer (1-D literal method)")
+    p, _ = law.pressure(d, bed.thickness)
+    status = SolveStatus.CONVERGED if info.converged else SolveStatus.FAILED
+    f_on_head = (p * bed.areas) @ bed.normals
+    return summarise_frame(bed, p, T * e, d, force, gradient_sum=f_on_head, iterations=info.iterations, status=status)
+
+
+def solve_history_1d(bed, gap, law, forces, *, overlap: str = "load", progress=None) -> ContactSeries:
+    """Every frame of forces [N] (n_frames, 3) by the literal 1-D method (no warm start needed: bracketed)."""
+    from .solver import check_forces
+
+    f = check_forces(forces)
+    frames = []
+    for i in range(f.shape[0]):
+        frames.append(solve_frame_1d(bed, gap, law, f[i], overlap=overlap, frame=i))
+        if progress is not None:
+            progress(i, f.shape[0])
+    return stack_frames(frames, f, bed.total_area)

@@ -1,0 +1,149 @@
+"""Per-face geometry of a bearing-surface triangle mesh: areas, inward normals, spring points on the design
+sphere, thickness by ray, rim mask, sphere fit, and the import checks (winding, holes, facing).
+
+Faces are (m, 3) int vertex indices into (v, 3) float vertices [m]. "Inward" means from the bearing surface
+toward the head centre.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+from .errors import MeshError
+
+__all__ = [
+    "face_areas",
+    "face_normals",
+    "hemisphere_mesh",
+    "project_to_sphere",
+    "fit_sphere",
+    "boundary_loops",
+    "rim_faces",
+    "orient_inward",
+    "facing_cosine",
+    "thickness_by_ray",
+]
+
+
+def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Flat-triangle areas [m^2] (m,)."""
+    t = vertices[faces]
+    return 0.5 * np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1)
+
+
+def face_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """Unit flat-face normals (m, 3) by the right-hand rule on the vertex order."""
+    t = vertices[faces]
+    n = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
+    return n / np.linalg.norm(n, axis=1, keepdims=True)
+
+
+def hemisphere_mesh(n_faces: int, max_polar_deg: float = 90.0) -> tuple[np.ndarray, np.ndarray]:
+    """Unit spherical cap 0 <= polar angle <= max_polar_deg about +z, about n_faces well-shaped triangles.
+
+    Vertices lie on rings of (nearly) equilateral spacing, exactly on the unit sphere; the triangulation is the
+    spherical Delaunay one (convex hull, opening-plane facets removed). Faces are wound so their normals point
+    toward the centre. Returns (vertices (v,3), faces (m,3)); m matches n_faces to within a few faces.
+    """
+    if n_faces < 20:
+        raise MeshError(f"a cap needs at least 20 faces, got {n_faces}")
+    if not 10.0 <= max_polar_deg <= 170.0:
+        raise MeshError(f"cap polar angle must lie in [10, 170] deg, got {max_polar_deg}")
+    from scipy.spatial import ConvexHull
+
+    th_max = np.radians(max_polar_deg)
+    cap = 2.0 * np.pi * (1.0 - np.cos(th_max))
+    edge = np.sqrt(4.0 * cap / n_faces / np.sqrt(3.0))  # equilateral triangle of the mean face area
+    n_rings = max(2, int(round(th_max / (edge * np.sqrt(3.0) / 2.0))))
+    theta = np.arange(1, n_rings + 1) * th_max / n_rings
+    counts = np.maximum(6, np.round(2.0 * np.pi * np.sin(theta) / edge)).astype(int)
+    # faces of a triangulated disc: 2 V_interior + B - 2 (pole counts as interior); fix the count on the rim
+    interior = 1 + counts[:-1].sum()
+    counts[-1] = max(6, n_faces + 2 - 2 * interior)
+    pts = [np.array([[0.0, 0.0, 1.0]])]
+    for j, (th, n) in enumerate(zip(theta, counts)):
+        ph = (np.arange(n) + 0.5 * (j % 2)) * 2.0 * np.pi / n
+        pts.append(np.column_stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), np.full(n, np.cos(th))]))
+    v = np.vstack(pts)
+    faces = ConvexHull(v).simplices
+    rim_z = np.cos(th_max)
+    on_rim = np.abs(v[:, 2] - rim_z) < 1e-12
+    faces = faces[~np.all(on_rim[faces], axis=1)]
+    return v, orient_inward(v, faces, np.zeros(3))
+
+
+def orient_inward(vertices: np.ndarray, faces: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    """Reorder each face so its normal points toward centre (for surfaces that are star-shaped about it)."""
+    t = vertices[faces]
+    n = np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0])
+    out = np.einsum("ij,ij->i", n, t.mean(axis=1) - centre) > 0
+    faces = faces.copy()
+    faces[out] = faces[out][:, [0, 2, 1]]
+    return faces
+
+
+def project_to_sphere(points: np.ndarray, centre: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """Radial projection onto the sphere: (points on it (m,3), inward unit normals (m,3))."""
+    r = points - centre
+    u = r / np.linalg.norm(r, axis=1, keepdims=True)
+    return centre + radius * u, -u
+
+
+def fit_sphere(points: np.ndarray) -> tuple[np.ndarray, float, float]:
+    """Least-squares sphere through points: (centre (3,), radius, rms radial deviation) [m]."""
+    A = np.column_stack([2.0 * points, np.ones(len(points))])
+    b = np.einsum("ij,ij->i", points, points)
+    sol, *_ = np.linalg.lstsq(A, b, rcond=None)
+    c = sol[:3]
+    r = float(np.sqrt(sol[3] + c @ c))
+    dev = np.linalg.norm(points - c, axis=1) - r
+    return c, r, float(np.sqrt(np.mean(dev**2)))
+
+
+def boundary_loops(faces: np.ndarray) -> list[np.ndarray]:
+    """Vertex-index arrays of the connected boundary-edge components (open edges used by one face)."""
+    edges = np.sort(np.vstack([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    uniq, count = np.unique(edges, axis=0, return_counts=True)
+    if np.any(count > 2):
+        raise MeshError(f"mesh is not manifold: {int(np.sum(count > 2))} edges are shared by more than two faces")
+    open_edges = uniq[count == 1]
+    if len(open_edges) == 0:
+        return []
+    comps = trimesh.graph.connected_components(open_edges, min_len=1)
+    return [np.asarray(c) for c in comps]
+
+
+def rim_faces(faces: np.ndarray, rim_vertices: np.ndarray) -> np.ndarray:
+    """(m,) bool: faces touching the rim boundary (the outermost ring)."""
+    mark = np.zeros(int(faces.max()) + 1, dtype=bool)
+    mark[rim_vertices] = True
+    return mark[faces].any(axis=1)
+
+
+def facing_cosine(vertices: np.ndarray, faces: np.ndarray, centre: np.ndarray) -> np.ndarray:
+    """cos of the angle between each face normal and the direction from its centroid to centre (m,)."""
+    n = face_normals(vertices, faces)
+    r = centre - vertices[faces].mean(axis=1)
+    return np.einsum("ij,ij->i", n, r / np.linalg.norm(r, axis=1, keepdims=True))
+
+
+def thickness_by_ray(origins: np.ndarray, directions: np.ndarray, back: trimesh.Trimesh) -> np.ndarray:
+    """Distance [m] (m,) from each origin along its unit direction to the first hit on the back surface mesh.
+
+    A one-off precomputation (trimesh's ray engine); raises MeshError naming the first ray that misses.
+    """
+    locs, ray_idx, _ = back.ray.intersects_location(origins, directions, multiple_hits=True)
+    dist = np.full(len(origins), np.inf)
+    if len(ray_idx):
+        t = np.einsum("ij,ij->i", locs - origins[ray_idx], directions[ray_idx])
+        ok = t > 1e-9
+        np.minimum.at(dist, ray_idx[ok], t[ok])
+    miss = ~np.isfinite(dist)
+    if np.any(miss):
+        i = int(np.argmax(miss))
+        raise MeshError(
+            f"{int(miss.sum())} thickness rays miss the back surface (first: face {i} at {origins[i].tolist()} m); "
+            "the back surface must cover the whole bearing surface"
+        )
+    return dist
