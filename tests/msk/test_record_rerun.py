@@ -1,0 +1,227 @@
+"""Replays read back with rerun's own reader (rerun.chunk.RrdReader): what goes in comes out, frame by frame."""
+
+from __future__ import annotations
+
+import numpy as np
+import pyarrow as pa
+import pytest
+import rerun as rr
+
+from msk.record import BodyPoses, MusclePaths, PressureScale, SceneMesh, record_replay
+from msk.record.blueprint import DEFAULT_BLUEPRINT_PATH, replay_blueprint, write_blueprint
+from msk.record.colormap import NO_CONTACT_RGBA, pack_rgba
+
+N = 9
+TETRA_V = np.array([[0.0, 0.0, 0.0], [0.02, 0.0, 0.0], [0.0, 0.02, 0.0], [0.0, 0.0, 0.02]])
+TETRA_F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+
+
+def _read(path, blueprint=False):
+    """entity path -> {"static": {column: value}, "frames": {column: [per-row values]}} from an .rrd/.rbl."""
+    reader = rr.chunk.RrdReader(path)
+    store = reader.blueprints()[0] if blueprint else None
+    out: dict[str, dict] = {}
+    for chunk in reader.stream(store=store):
+        entry = out.setdefault(chunk.entity_path, {"static": {}, "frames": {}})
+        batch = chunk.to_record_batch()
+        rows = {}
+        for name, column in zip(batch.schema.names, batch.columns):
+            if pa.types.is_duration(column.type) or pa.types.is_timestamp(column.type):
+                column = column.cast(pa.int64())  # integer nanoseconds (to_pylist would round to microseconds)
+            rows[name] = column.to_pylist()
+        rows.pop("rerun.controls.RowId")
+        if chunk.is_static:
+            entry["static"].update({k: v[-1] for k, v in rows.items()})
+        else:
+            for k, v in rows.items():
+                entry["frames"].setdefault(k, []).extend(v)
+    return out
+
+
+def _sorted_frames(entry):
+    order = np.argsort(entry["frames"]["frame"])
+    return {k: [v[i] for i in order] for k, v in entry["frames"].items()}
+
+
+@pytest.fixture(scope="module")
+def synthetic():
+    rng = np.random.default_rng(42)
+    t = np.linspace(0.0, 1.04, N)
+    cycle = np.linspace(0.0, 100.0, N) + 0.25  # fractional percents must survive
+    q = rng.normal(size=(N, 2, 4))
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    body_from_mesh = np.eye(4)
+    body_from_mesh[:3, 3] = [0.01, -0.02, 0.03]
+    bodies = BodyPoses(("pelvis", "femur r"), rng.normal(size=(N, 2, 3)), q,
+                       (SceneMesh("femur r", "bone", TETRA_V, TETRA_F, body_from_mesh),))
+    pts = rng.normal(size=(N, 3, 5, 3))
+    pts[:, 1, 3:] = np.nan  # muscle 1: 3 points
+    pts[::2, 2, 2:] = np.nan  # muscle 2: 2 points on even frames, 5 on odd ones
+    muscles = MusclePaths(("glmax1_r", "psoas_r", "recfem_r"), pts, rng.random((N, 3)))
+    force_bw = rng.normal(size=(N, 3)) * 100 + [0, 0, -250]
+    origin = rng.normal(size=(N, 3)) * 0.1
+    pressure = rng.random((N, 4)) * 8e6
+    pressure[:, 0] = 0.0  # a face never in contact
+    pressure[3, 2] = 25e6  # above the scale's top: saturates
+    scale = PressureScale(10.0)
+    peak_mpa = pressure.max(axis=1) / 1e6
+    return dict(time=t, cycle_percent=cycle, bodies=bodies, muscles=muscles, hip_force_bw=force_bw,
+                hip_force_origin=origin, contact_mesh=(TETRA_V, TETRA_F), face_pressure_pa=pressure,
+                pressure_scale=scale, scalars={"pressure_mpa/peak": peak_mpa, "reserves/hip_flexion_r": -peak_mpa},
+                summary_markdown="# Run summary\n\npeak **hip** force")
+
+
+@pytest.fixture(scope="module")
+def replay(synthetic, tmp_path_factory):
+    path = tmp_path_factory.mktemp("replay") / "run.rrd"
+    assert record_replay(path, **synthetic) == path
+    return _read(path), path
+
+
+def test_entities_and_timelines(replay, synthetic):
+    data, path = replay
+    expected_temporal = ["world/bodies/pelvis", r"world/bodies/femur\ r", "world/muscles", "world/hip_force",
+                         "world/contact/surface", "plots/hip_force_bw", "plots/pressure_mpa/peak",
+                         "plots/reserves/hip_flexion_r"]
+    for entity in expected_temporal:
+        frames = _sorted_frames(data["/" + entity])
+        assert frames["frame"] == list(range(N)), entity
+        # duration timelines hold integer nanoseconds (rerun truncates seconds * 1e9); cycle_pct: 1 s == 1 %
+        np.testing.assert_array_equal(frames["time"], (synthetic["time"] * 1e9).astype(np.int64))
+        np.testing.assert_array_equal(frames["cycle_pct"], (synthetic["cycle_percent"] * 1e9).astype(np.int64))
+    for entity in ["world", r"world/bodies/femur\ r/bone", "world/contact", "world/contact/colorbar", "summary"]:
+        assert data["/" + entity]["static"], entity
+    reader = rr.chunk.RrdReader(path)
+    assert [s.application_id for s in reader.recordings()] == ["hipcontact"]
+    assert len(reader.blueprints()) == 1
+
+
+def test_hip_force_and_pressure_are_the_inputs(replay, synthetic):
+    data, _ = replay
+    f = synthetic["hip_force_bw"]
+    plot = np.array(_sorted_frames(data["/plots/hip_force_bw"])["Scalars:scalars"])
+    np.testing.assert_array_equal(plot[:, :3], f)  # float64 end to end: exact
+    np.testing.assert_array_equal(plot[:, 3], np.linalg.norm(f, axis=1))
+    assert data["/plots/hip_force_bw"]["static"]["SeriesLines:names"] == ["Fx", "Fy", "Fz", "|F|"]
+    arrow = _sorted_frames(data["/world/hip_force"])
+    vec = np.array(arrow["Arrows3D:vectors"])[:, 0]
+    np.testing.assert_array_equal(vec, (f * 0.05 / 100).astype(np.float32))  # stored as float32
+    tip = np.array(arrow["Arrows3D:origins"])[:, 0] + vec
+    np.testing.assert_allclose(tip, synthetic["hip_force_origin"], atol=1e-7)  # the tip is at the head centre
+    assert [lab[0] for lab in arrow["Arrows3D:labels"]] == [f"{m:.0f} %BW" for m in np.linalg.norm(f, axis=1)]
+    peak = np.array(_sorted_frames(data["/plots/pressure_mpa/peak"])["Scalars:scalars"])[:, 0]
+    np.testing.assert_array_equal(peak, synthetic["scalars"]["pressure_mpa/peak"])
+
+
+def test_bodies_and_meshes(replay, synthetic):
+    data, _ = replay
+    bodies = synthetic["bodies"]
+    for b, name in enumerate(["pelvis", r"femur\ r"]):
+        fr = _sorted_frames(data[f"/world/bodies/{name}"])
+        np.testing.assert_array_equal(np.array(fr["Transform3D:translation"])[:, 0],
+                                      bodies.world_position[:, b].astype(np.float32))
+        q_xyzw = np.array(fr["Transform3D:quaternion"])[:, 0]
+        np.testing.assert_array_equal(q_xyzw, bodies.world_quat_wxyz[:, b][:, [1, 2, 3, 0]].astype(np.float32))
+    mesh = data[r"/world/bodies/femur\ r/bone"]["static"]
+    np.testing.assert_array_equal(np.array(mesh["Mesh3D:vertex_positions"]), TETRA_V.astype(np.float32))
+    np.testing.assert_array_equal(np.array(mesh["Mesh3D:triangle_indices"]), TETRA_F)
+    np.testing.assert_array_equal(np.array(mesh["Transform3D:translation"][0]),
+                                  np.float32([0.01, -0.02, 0.03]))
+    normals = np.array(mesh["Mesh3D:vertex_normals"])
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0, atol=1e-6)
+    # outward normals of a tetrahedron: each points away from the centroid
+    assert np.all(np.sum(normals * (TETRA_V - TETRA_V.mean(axis=0)), axis=1) > 0)
+
+
+def test_muscle_paths_ragged(replay, synthetic):
+    data, _ = replay
+    muscles = synthetic["muscles"]
+    fr = _sorted_frames(data["/world/muscles"])
+    counts = muscles.counts()
+    for i in range(N):
+        strips = fr["LineStrips3D:strips"][i]
+        assert [len(s) for s in strips] == list(counts[i])
+        for j, s in enumerate(strips):
+            np.testing.assert_array_equal(np.array(s), muscles.points[i, j, : counts[i, j]].astype(np.float32))
+    assert data["/world/muscles"]["static"]["LineStrips3D:labels"] == list(muscles.names)
+    colors = np.array(fr["LineStrips3D:colors"], dtype=np.uint32)
+    red = (colors >> 24) & 0xFF
+    # redder with more activation, within every frame
+    for i in range(N):
+        order = np.argsort(muscles.activation[i])
+        assert np.all(np.diff(red[i][order].astype(int)) >= 0)
+
+
+def test_contact_face_colours_on_fixed_scale(replay, synthetic):
+    data, _ = replay
+    p = synthetic["face_pressure_pa"]
+    colors = np.array(_sorted_frames(data["/world/contact/surface"])["Mesh3D:vertex_colors"], dtype=np.uint32)
+    assert colors.shape == (N, 3 * len(TETRA_F))  # unshared vertices, 3 per face
+    face_colors = colors[:, ::3]
+    assert np.all(colors[:, 1::3] == face_colors) and np.all(colors[:, 2::3] == face_colors)
+    assert np.all(face_colors[:, 0] == pack_rgba(NO_CONTACT_RGBA))
+    # the scale is fixed: equal pressures give equal colours in different frames; the top saturates
+    import matplotlib
+
+    top = pack_rgba(np.round(np.array(matplotlib.colormaps["viridis"](1.0)) * 255).astype(np.uint8))
+    assert face_colors[3, 2] == top
+    level = np.clip(np.rint(p / 10e6 * 255), 0, 255).astype(int)
+    lut = pack_rgba(np.round(matplotlib.colormaps["viridis"](np.linspace(0, 1, 256)) * 255).astype(np.uint8))
+    np.testing.assert_array_equal(face_colors[:, 1:], lut[level[:, 1:]])
+    bar = data["/world/contact/colorbar"]["static"]
+    assert "10 MPa" in bar["Boxes3D:labels"] and "0 MPa" in bar["Boxes3D:labels"]
+    text = data["/summary"]["static"]["TextDocument:text"][0]
+    assert text.startswith("# Run summary") and "0 to 10 MPa" in text
+
+
+def test_vertex_colouring_of_uniform_pressure(tmp_path):
+    """Vertex mode averages faces onto vertices: a uniform field gives every vertex that field's colour."""
+    p = np.full((2, len(TETRA_F)), 4e6)
+    path = record_replay(tmp_path / "v.rrd", time=[0.0, 0.1], contact_mesh=(TETRA_V, TETRA_F), face_pressure_pa=p,
+                         pressure_scale=PressureScale(8.0), pressure_coloring="vertex")
+    data = _read(path)
+    colors = np.array(_sorted_frames(data["/world/contact/surface"])["Mesh3D:vertex_colors"], dtype=np.uint32)
+    assert colors.shape == (2, len(TETRA_V))
+    assert np.all(colors == PressureScale(8.0).colors(np.array([4e6]))[0])
+
+
+def test_failure_mid_write_leaves_no_file(tmp_path, synthetic):
+    """A bad series discovered after the file sink is open: the error propagates, no target, no temporary."""
+    bad = dict(synthetic, scalars={"pressure_mpa/peak": np.zeros(N + 1)})
+    target = tmp_path / "run.rrd"
+    with pytest.raises(ValueError, match=r"pressure_mpa/peak"):
+        record_replay(target, **bad)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_refuses_mismatched_inputs(tmp_path, synthetic):
+    short = dict(synthetic, time=synthetic["time"][:-1], cycle_percent=synthetic["cycle_percent"][:-1])
+    with pytest.raises(ValueError, match=f"bodies: {N} frames, but time has {N - 1}"):
+        record_replay(tmp_path / "a.rrd", **short)
+    with pytest.raises(ValueError, match=r"face_pressure_pa: expected shape"):
+        record_replay(tmp_path / "b.rrd", **dict(synthetic, face_pressure_pa=synthetic["face_pressure_pa"][:, :3]))
+    with pytest.raises(ValueError, match="nothing to record"):
+        record_replay(None, time=[0.0])
+    assert list(tmp_path.iterdir()) == []
+
+
+def _views(data):
+    views = {}
+    for entity, entry in data.items():
+        if entity.startswith("/view/") and "ViewBlueprint:display_name" in entry["frames"]:
+            f = entry["frames"]
+            views[f["ViewBlueprint:display_name"][-1][0]] = (f["ViewBlueprint:class_identifier"][-1][0],
+                                                             f["ViewBlueprint:space_origin"][-1][0])
+    return views
+
+
+def test_shipped_blueprint_loads_and_matches_code(tmp_path):
+    shipped = _read(DEFAULT_BLUEPRINT_PATH, blueprint=True)
+    fresh = _read(write_blueprint(tmp_path / "bp.rbl"), blueprint=True)
+    assert _views(shipped) == _views(fresh)
+    views = _views(shipped)
+    assert views["Hip replay"] == ("3D", "/world")
+    assert views["Hip force (%BW)"] == ("TimeSeries", "/plots/hip_force_bw")
+    assert views["Summary"] == ("TextDocument", "/summary")
+    assert shipped["/time_panel"]["frames"]["TimePanelBlueprint:timeline"][-1] == ["cycle_pct"]
+    assert isinstance(replay_blueprint(), rr.blueprint.Blueprint)
