@@ -335,3 +335,12 @@ def test_option_validation():
         build_static_optimization(prob, weights=np.zeros(prob.n_muscle))
     with pytest.raises(MuscleProblemError, match="unknown QP solver"):
         solve_static_optimization(prob, solver="cplex")
+
+
+def test_module_exports_resolve():
+    import msk.so_problem
+    import msk.static_opt
+
+    for mod in (msk.static_opt, msk.so_problem):
+        for name in mod.__all__:
+            assert getattr(mod, name) is not None, f"{mod.__name__}.{name}"
