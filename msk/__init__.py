@@ -8,6 +8,7 @@ from .errors import (
     UnknownCoordinateError,
     UnknownNameError,
 )
+from .io.convert import MYOLEG_COORDINATES, MotionWarning, load_opensim_motion, write_opensim_motion
 from .motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
 
 __all__ = [
@@ -20,4 +21,8 @@ __all__ = [
     "Motion",
     "GroundReaction",
     "WORLD_FROM_OPENSIM",
+    "MotionWarning",
+    "MYOLEG_COORDINATES",
+    "load_opensim_motion",
+    "write_opensim_motion",
 ]

@@ -27,6 +27,8 @@ from scipy import interpolate
 from scipy import signal as sps
 from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 
+from .motion import GroundReaction, Motion
+
 __all__ = [
     "KINEMATICS_CUTOFF_HZ",
     "GRF_CUTOFF_HZ",
@@ -42,6 +44,8 @@ __all__ = [
     "normalize_cycle",
     "resample_rotations",
     "interpolate_values",
+    "resample_motion",
+    "normalize_motion",
 ]
 
 KINEMATICS_CUTOFF_HZ = 6.0
@@ -271,3 +275,33 @@ def normalize_cycle(time, values, start: float, end: float, *, n_frames: int = C
     percent = np.linspace(0.0, 100.0, int(n_frames))
     tn = start + percent / 100.0 * (end - start)
     return percent, interpolate_values(time, values, tn, kind=kind, axis=axis)
+
+
+def resample_motion(motion: Motion, new_time, *, kind: str = "cubic", cycle_percent=None) -> Motion:
+    """``motion`` at ``new_time`` [s] (inside its span): coordinates and pelvis position by ``kind`` interpolation,
+    pelvis rotation by a rotation spline (``"cubic"``) or slerp (``"linear"``), ground reactions linearly (their
+    contact on/off edges would ring under a cubic)."""
+    t, tn = motion.time, np.asarray(new_time, dtype=np.float64)
+    if t.size < 2:
+        raise ValueError("cannot resample a motion with a single frame")
+    grfs = tuple(GroundReaction(g.body, *(interpolate_values(t, a, tn, kind="linear") for a in
+                                          (g.force, g.point, g.torque))) for g in motion.ground_reactions)
+    coords = (interpolate_values(t, motion.coordinates, tn, kind=kind) if motion.coordinates.shape[1]
+              else np.zeros((tn.size, 0)))
+    return Motion(tn, motion.coordinate_names, coords, interpolate_values(t, motion.pelvis_position, tn, kind=kind),
+                  resample_rotations(t, motion.pelvis_rotation, tn, kind=kind), grfs, motion.name, motion.source,
+                  cycle_percent)
+
+
+def normalize_motion(motion: Motion, start: float, end: float, *, n_frames: int = CYCLE_FRAMES,
+                     kind: str = "cubic") -> Motion:
+    """One cycle [start, end] s of ``motion`` on ``n_frames`` equal steps, with ``cycle_percent`` 0 ... 100.
+
+    Time stays physical (start ... end), so derivatives of the result are still per second.
+    """
+    if not end > start:
+        raise ValueError(f"cycle end {end} must be after its start {start}")
+    if int(n_frames) < 2:
+        raise ValueError(f"n_frames must be >= 2, got {n_frames}")
+    percent = np.linspace(0.0, 100.0, int(n_frames))
+    return resample_motion(motion, start + percent / 100.0 * (end - start), kind=kind, cycle_percent=percent)

@@ -172,3 +172,22 @@ def test_resample_rotations_at_constant_rate(kind):
     tn = np.array([0.05, 0.55, 0.97])
     expect = Rotation.from_rotvec(np.outer(1.2 * tn, [0.6, 0.0, 0.8])).as_matrix()
     np.testing.assert_allclose(resample_rotations(t, r, tn, kind=kind), expect, atol=1e-10)
+
+
+def test_normalize_motion_keeps_physical_time_and_frames():
+    from msk.motion import GroundReaction, Motion
+    from msk.signal import normalize_motion
+
+    t = np.linspace(0.0, 2.0, 81)
+    rot = Rotation.from_rotvec(np.outer(0.5 * t, [0.0, 0.0, 1.0])).as_matrix()
+    f = np.column_stack([t, 2 * t, 700 + 0 * t])
+    m = Motion(t, ("knee_angle_r",), (0.1 + t**2)[:, None], np.column_stack([t, -t, 0.9 + 0 * t]), rot,
+               (GroundReaction("calcn_r", f, 0 * f, 0 * f),))
+    c = normalize_motion(m, 0.5, 1.5)
+    assert c.n_frames == 201 and c.cycle_percent[0] == 0 and c.cycle_percent[-1] == 100
+    np.testing.assert_allclose(c.time, np.linspace(0.5, 1.5, 201))
+    np.testing.assert_allclose(c.coordinates[:, 0], 0.1 + c.time**2, rtol=1e-12)
+    np.testing.assert_allclose(c.pelvis_position[:, 1], -c.time, rtol=1e-12)
+    np.testing.assert_allclose(c.ground_reactions[0].force[:, 1], 2 * c.time, rtol=1e-12)
+    np.testing.assert_allclose(c.pelvis_rotation, Rotation.from_rotvec(np.outer(0.5 * c.time, [0, 0, 1])).as_matrix(),
+                               atol=1e-9)
