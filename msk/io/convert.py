@@ -128,6 +128,24 @@ def _angles_to_rad(table: OpenSimTable, in_degrees: bool | None, check: list[str
     return data, degrees
 
 
+def _plain_labels(table: OpenSimTable) -> OpenSimTable:
+    """OpenSim 4 state tables label columns ``/jointset/hip_r/hip_flexion_r/value``: keep the ``value`` columns
+    under their coordinate names, drop ``speed`` and other state variables."""
+    if not any(s.startswith("/") for s in table.labels):
+        return table
+    keep, names = [], []
+    for j, s in enumerate(table.labels):
+        parts = s.strip("/").split("/")
+        if not s.startswith("/"):
+            keep.append(j)
+            names.append(s)
+        elif len(parts) >= 2 and parts[-1] == "value":
+            keep.append(j)
+            names.append(parts[-2])
+    return OpenSimTable(table.time, tuple(names), table.data[:, keep], table.in_degrees, table.header, table.name,
+                        table.comments, table.path, table.first_data_line)
+
+
 def _check_ranges(table: OpenSimTable, data: np.ndarray, labels: list[str], ranges) -> None:
     for label in labels:
         if label not in ranges or _is_translation(label):
@@ -204,6 +222,7 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
     if (grf is None) != (external_loads is None):
         raise MotionFormatError("ground reactions need both the GRF table and the ExternalLoads file that names "
                                 "its columns", path=grf.path if grf is not None else external_loads.path)
+    kinematics = _plain_labels(kinematics)
     labels = kinematics.labels
     kept = [c for c in model_coordinates if c in labels]
     pelvis_present = [c for c in PELVIS_COORDINATES if c in labels]

@@ -316,3 +316,35 @@ def test_pelvis_and_grf_match_opensim(reference_dir, tmp_path):
                               (f.getTorqueAtTime, g.torque)):
                 v = get(float(m.time[k]))
                 np.testing.assert_allclose(WORLD_FROM_OPENSIM @ [v[0], v[1], v[2]], ours[k], rtol=1e-9, atol=1e-9)
+
+
+def test_opensim4_state_labels_are_mapped_to_coordinate_names():
+    time = np.linspace(0, 0.1, 11)
+    cols = {"/jointset/walker_knee_r/knee_angle_r/value": np.full(11, 0.5),
+            "/jointset/walker_knee_r/knee_angle_r/speed": np.full(11, 9.0),
+            "/jointset/ground_pelvis/pelvis_ty/value": np.full(11, 0.93)}
+    with pytest.warns(MotionWarning) as rec:
+        m = motion_from_opensim(_table(time, cols, in_degrees=False), **NOFILTER)
+    assert "speed" not in str(rec[0].message)
+    np.testing.assert_allclose(m.coordinate("knee_angle_r"), 0.5)
+    np.testing.assert_allclose(m.pelvis_position[:, 2], 0.93)
+
+
+def test_filtering_needs_uniform_sampling_and_enough_frames(tmp_path):
+    time = np.array([0.0, 0.01, 0.02, 0.05, 0.06, 0.07, 0.08])
+    cols = _all_coords(time)
+    with pytest.raises(MotionFormatError, match="cannot filter the kinematics: time is not uniformly sampled"):
+        motion_from_opensim(_table(time, cols, path=str(tmp_path / "k.mot")))
+    m = motion_from_opensim(_table(time, cols), filter_kinematics_hz=None)
+    assert m.n_frames == 7
+    with pytest.raises(MotionFormatError, match="cut-off 80.0 Hz must lie in"):
+        motion_from_opensim(_table(np.arange(10) / 100.0, _all_coords(np.arange(10))), filter_kinematics_hz=80.0)
+
+
+def test_motion_without_ground_reactions_writes_only_coordinates(tmp_path):
+    m = _synthetic_motion()
+    m = Motion(m.time, m.coordinate_names, m.coordinates, m.pelvis_position, m.pelvis_rotation)
+    write_opensim_motion(m, tmp_path / "k.mot", grf_path=tmp_path / "g.mot", external_loads_path=tmp_path / "e.xml")
+    assert (tmp_path / "k.mot").is_file() and not (tmp_path / "g.mot").exists()
+    back = load_opensim_motion(tmp_path / "k.mot", **NOFILTER)
+    assert back.ground_reactions == () and np.allclose(back.coordinates, m.coordinates, atol=1e-11)
