@@ -1,0 +1,226 @@
+"""Radial height map of a star-shaped surface about a centre: rho(u) for directions u, with a fast gradient.
+
+The femoral surface (cartilage or bone) is star-shaped about the head centre, so it is the graph r = rho(u) of a
+function of direction. The map samples rho (and optional extra channels, e.g. the femoral cartilage thickness) once
+on a regular grid in azimuthal-equidistant coordinates about an ``axis``,
+
+    (X, Y) = psi (cos(lambda), sin(lambda)),   psi = angle from the axis, lambda = azimuth about it,
+
+which is smooth everywhere except at the antipode of the axis (psi = pi); point the axis into the contact region
+and the antipode down the femoral neck. A query is a bilinear lookup plus the analytic chain rule, so one
+evaluation over 20 k springs costs well under a millisecond: no ray casting per Newton step.
+
+From a mesh, rho is the linear interpolation (in map coordinates) of the VERTEX radii, not a ray cast of the flat
+facets: vertices lie on the real surface, so there is no inward faceting bias (for a sphere the map is exactly the
+radius). Grid nodes farther than ``hole_factor`` median edge lengths from every vertex are holes (NaN).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import GeometryError, MeshError
+
+__all__ = ["RadialHeightMap", "SphereSurface", "orthonormal_basis"]
+
+
+def orthonormal_basis(axis) -> np.ndarray:
+    """(3,3) matrix whose rows are e1, e2, axis (right-handed, axis unit)."""
+    a = np.asarray(axis, dtype=float).reshape(3)
+    n = np.linalg.norm(a)
+    if not (np.isfinite(n) and n > 0):
+        raise GeometryError(f"map axis must be a non-zero finite vector, got {a.tolist()}")
+    a = a / n
+    helper = np.array([1.0, 0.0, 0.0]) if abs(a[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    e1 = np.cross(helper, a)
+    e1 /= np.linalg.norm(e1)
+    return np.array([e1, np.cross(a, e1), a])
+
+
+@dataclass(frozen=True, eq=False)
+class SphereSurface:
+    """Analytic sphere of radius [m] about the head centre, with optional constant extra channels (same API)."""
+
+    radius: float
+    channels: tuple[float, ...] = ()
+
+    def __post_init__(self):
+        if not (np.isfinite(self.radius) and self.radius > 0):
+            raise GeometryError(f"sphere radius must be finite and > 0 m, got {self.radius!r}")
+
+    def lookup(self, q: np.ndarray):
+        """q (n,3) [m] points relative to the centre (head frame) -> rho (n,), d rho/d q (n,3), channels (n,k)."""
+        n = q.shape[0]
+        return np.full(n, self.radius), np.zeros((n, 3)), np.tile(np.asarray(self.channels, float), (n, 1))
+
+
+def _map_coords(qb: np.ndarray):
+    """qb (n,3) points in the map basis -> X, Y and their Jacobians dX/dqb, dY/dqb (n,3) each."""
+    q1, q2, c = qb[:, 0], qb[:, 1], qb[:, 2]
+    s2 = q1 * q1 + q2 * q2
+    tiny = s2 < 1e-24 * (s2 + c * c)  # on the axis: any azimuth; nudge to keep the 0/0 limits finite
+    if np.any(tiny):
+        q1 = np.where(tiny, 1e-12 * np.abs(c), q1)
+        s2 = q1 * q1 + q2 * q2
+    s = np.sqrt(s2)
+    r2 = s2 + c * c
+    psi = np.arctan2(s, c)
+    f = psi / s
+    X, Y = f * q1, f * q2
+    cs = c / (s2 * r2)
+    fs = f / s2
+    jX = np.stack([cs * q1 * q1 + fs * q2 * q2, (cs - fs) * q1 * q2, -q1 / r2], axis=1)
+    jY = np.stack([(cs - fs) * q1 * q2, cs * q2 * q2 + fs * q1 * q1, -q2 / r2], axis=1)
+    return X, Y, jX, jY, psi
+
+
+@dataclass(frozen=True, eq=False)
+class RadialHeightMap:
+    """Sampled radial function about the origin of the head frame.
+
+    basis (3,3): rows e1, e2, axis (head frame); half_width [rad]: the grid spans X, Y in [-half_width, half_width];
+    values (n, n, 1 + k): channel 0 is rho [m], the others are extra channels (e.g. thickness [m]), indexed
+    values[i, j] at X = -half_width + i h, Y = -half_width + j h; psi_max [rad]: queries beyond it are NaN.
+    """
+
+    basis: np.ndarray
+    half_width: float
+    values: np.ndarray
+    psi_max: float
+
+    def __post_init__(self):
+        v = np.ascontiguousarray(self.values, dtype=float)
+        if v.ndim != 3 or v.shape[0] != v.shape[1] or v.shape[0] < 2:
+            raise GeometryError(f"height-map values must have shape (n, n, channels), got {v.shape}")
+        object.__setattr__(self, "values", v)
+        object.__setattr__(self, "_h", 2.0 * self.half_width / (v.shape[0] - 1))
+        object.__setattr__(self, "_flat", v.reshape(-1, v.shape[2]))
+
+    @property
+    def spacing(self) -> float:
+        """Grid spacing [rad]."""
+        return float(self._h)
+
+    @staticmethod
+    def node_directions(axis, n: int, half_width: float) -> tuple[np.ndarray, np.ndarray]:
+        """Unit directions (n*n, 3) of the grid nodes (head frame) and their psi (n*n,)."""
+        B = orthonormal_basis(axis)
+        g = np.linspace(-half_width, half_width, n)
+        X, Y = np.meshgrid(g, g, indexing="ij")
+        psi = np.hypot(X, Y).ravel()
+        lam = np.arctan2(Y, X).ravel()
+        u_b = np.stack([np.sin(psi) * np.cos(lam), np.sin(psi) * np.sin(lam), np.cos(psi)], axis=1)
+        return u_b @ B, psi
+
+    @classmethod
+    def from_function(cls, fn, axis, *, n: int = 601, psi_max_deg: float = 150.0) -> RadialHeightMap:
+        """fn(u (m,3) unit directions) -> (m, 1 + k) array [rho, channels...] sampled at the nodes."""
+        half, psi_max = cls._extent(n, psi_max_deg)
+        u, psi = cls.node_directions(axis, n, half)
+        inside = psi <= np.pi - 1e-9
+        out = np.asarray(fn(u[inside]), dtype=float)
+        out = out.reshape(out.shape[0], -1)
+        vals = np.full((u.shape[0], out.shape[1]), np.nan)
+        vals[inside] = out
+        return cls(orthonormal_basis(axis), half, vals.reshape(n, n, -1), psi_max)
+
+    @classmethod
+    def from_mesh(
+        cls,
+        vertices,
+        faces,
+        axis,
+        *,
+        channels=None,
+        n: int = 601,
+        psi_max_deg: float = 150.0,
+        hole_factor: float = 3.0,
+        name: str = "femoral surface",
+    ) -> RadialHeightMap:
+        """Map of a triangulated surface given in the head frame (vertices (m,3) [m] relative to the head centre).
+
+        channels: optional (m, k) per-vertex values interpolated like the radius; inward: the normals point toward
+        the centre (a socket) instead of away (a head). Raises MeshError for an inverted surface or one that folds
+        back on itself as seen from the centre (not star-shaped).
+        """
+        from scipy.interpolate import LinearNDInterpolator
+        from scipy.spatial import cKDTree
+
+        v = np.asarray(vertices, dtype=float)
+        f = np.asarray(faces, dtype=np.int64)
+        B = orthonormal_basis(axis)
+        r = np.linalg.norm(v, axis=1)
+        if np.any(r <= 0):
+            raise MeshError(f"{name}: a vertex sits at the head centre; the surface must surround the centre")
+        X, Y, _, _, psi = _map_coords(v @ B.T)
+        xy = np.column_stack([X, Y])
+        # star-shapedness: every face must be seen from the centre from the same side (outward winding)
+        tri = v[f]
+        facing = np.einsum("ij,ij->i", np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), tri.mean(axis=1))
+        away = facing <= 0
+        if np.mean(away) > 0.5:
+            raise MeshError(
+                f"{name}: {100 * np.mean(away):.0f}% of faces point toward the head centre; the surface "
+                "is inverted (its normals must point away from the centre)"
+            )
+        if np.any(away):
+            raise MeshError(
+                f"{name}: {int(away.sum())} faces (first {int(np.argmax(away))}) are seen from behind from "
+                "the head centre: the surface folds back (not star-shaped) or has inconsistent winding"
+            )
+        vals = r[:, None] if channels is None else np.column_stack([r, np.asarray(channels, dtype=float)])
+        half, psi_max = cls._extent(n, psi_max_deg)
+        u_nodes, psi_nodes = cls.node_directions(axis, n, half)
+        g = np.linspace(-half, half, n)
+        GX, GY = np.meshgrid(g, g, indexing="ij")
+        nodes = np.column_stack([GX.ravel(), GY.ravel()])
+        interp = LinearNDInterpolator(xy, vals)
+        out = interp(nodes)
+        out = np.asarray(out, dtype=float).reshape(n * n, -1)
+        dirs = v / r[:, None]  # holes: node directions far (on the unit sphere) from every vertex direction
+        edges = np.linalg.norm(np.diff(dirs[np.concatenate([f, f[:, :1]], axis=1)], axis=1), axis=2)
+        dist, _ = cKDTree(dirs).query(u_nodes)
+        out[dist > hole_factor * float(np.median(edges))] = np.nan
+        out[psi_nodes > np.pi - 1e-9] = np.nan
+        return cls(B, half, out.reshape(n, n, -1), psi_max)
+
+    @staticmethod
+    def _extent(n: int, psi_max_deg: float) -> tuple[float, float]:
+        if not (2 <= n <= 4001):
+            raise GeometryError(f"height-map grid size must lie in [2, 4001], got {n}")
+        if not (0.0 < psi_max_deg <= 170.0):
+            raise GeometryError(f"psi_max_deg must lie in (0, 170] deg, got {psi_max_deg}")
+        psi_max = np.radians(psi_max_deg)
+        h = psi_max / ((n - 1) / 2 - 2)  # two spare cells beyond psi_max so the bilinear stencil stays inside
+        return h * (n - 1) / 2, psi_max
+
+    def lookup(self, q: np.ndarray):
+        """q (m,3) [m] points relative to the centre (head frame) -> rho (m,), d rho/d q (m,3), channels (m,k).
+
+        NaN where the direction is beyond psi_max or falls in a hole of the map.
+        """
+        B = self.basis
+        X, Y, jX, jY, psi = _map_coords(q @ B.T)
+        n = self.values.shape[0]
+        h = self._h
+        fi = (X + self.half_width) / h
+        fj = (Y + self.half_width) / h
+        i0 = np.clip(np.floor(fi).astype(np.int64), 0, n - 2)
+        j0 = np.clip(np.floor(fj).astype(np.int64), 0, n - 2)
+        t = fi - i0
+        s = fj - j0
+        k = i0 * n + j0
+        V = self._flat
+        v00, v10, v01, v11 = V[k], V[k + n], V[k + 1], V[k + n + 1]
+        t_, s_ = t[:, None], s[:, None]
+        val = (1 - t_) * ((1 - s_) * v00 + s_ * v01) + t_ * ((1 - s_) * v10 + s_ * v11)
+        dX = ((1 - s) * (v10[:, 0] - v00[:, 0]) + s * (v11[:, 0] - v01[:, 0])) / h
+        dY = ((1 - t) * (v01[:, 0] - v00[:, 0]) + t * (v11[:, 0] - v10[:, 0])) / h
+        grad_b = dX[:, None] * jX + dY[:, None] * jY
+        rho = val[:, 0]
+        far = psi > self.psi_max
+        if np.any(far):
+            rho = np.where(far, np.nan, rho)
+        return rho, grad_b @ B, val[:, 1:]
