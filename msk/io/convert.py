@@ -16,7 +16,9 @@ import math
 import os
 import re
 import warnings
+from collections.abc import Mapping
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -50,9 +52,9 @@ MYOLEG_COORDINATES = tuple(f"{c}_{s}" for s in _SIDES for c in (
 MYOLEG_BODIES = ("pelvis", "torso", *(f"{b}_{s}" for s in _SIDES
                                       for b in ("femur", "tibia", "patella", "talus", "calcn", "toes")))
 #: MyoLeg joint ranges [rad] (myo-sim 0.2.4 ``myolegs`` joint ``range``, equal to Rajagopal2016's coordinate ranges).
-MYOLEG_RANGES = {f"{c}_{s}": (math.radians(lo), math.radians(hi)) for s in _SIDES for c, (lo, hi) in {
+MYOLEG_RANGES = MappingProxyType({f"{c}_{s}": (math.radians(lo), math.radians(hi)) for s in _SIDES for c, (lo, hi) in {
     "hip_flexion": (-30, 120), "hip_adduction": (-50, 30), "hip_rotation": (-40, 40), "knee_angle": (0, 120),
-    "ankle_angle": (-40, 30), "subtalar_angle": (-20, 20), "mtp_angle": (-30, 30)}.items()}
+    "ankle_angle": (-40, 30), "subtalar_angle": (-20, 20), "mtp_angle": (-30, 30)}.items()})
 #: How far [rad] data may leave a model range before import refuses them (IK results overshoot a little).
 RANGE_MARGIN_RAD = math.radians(10.0)
 PELVIS_COORDINATES = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz")
@@ -216,7 +218,7 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
                         filter_grf_hz: float | None = GRF_CUTOFF_HZ, time_range: tuple[float, float] | None = None,
                         model_coordinates: tuple[str, ...] = MYOLEG_COORDINATES,
                         model_bodies: tuple[str, ...] = MYOLEG_BODIES,
-                        coordinate_ranges: dict[str, tuple[float, float]] | None = MYOLEG_RANGES,
+                        coordinate_ranges: Mapping[str, tuple[float, float]] | None = MYOLEG_RANGES,
                         name: str | None = None) -> Motion:
     """Build a :class:`Motion` (world frame, SI) from OpenSim tables. See :func:`load_opensim_motion`."""
     if (grf is None) != (external_loads is None):
@@ -284,7 +286,7 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
                         filter_grf_hz: float | None = GRF_CUTOFF_HZ, time_range: tuple[float, float] | None = None,
                         model_coordinates: tuple[str, ...] = MYOLEG_COORDINATES,
                         model_bodies: tuple[str, ...] = MYOLEG_BODIES,
-                        coordinate_ranges: dict[str, tuple[float, float]] | None = MYOLEG_RANGES,
+                        coordinate_ranges: Mapping[str, tuple[float, float]] | None = MYOLEG_RANGES,
                         name: str | None = None) -> Motion:
     """Read OpenSim coordinates (+ optional GRF .mot and ExternalLoads .xml) into a world-frame :class:`Motion`.
 
