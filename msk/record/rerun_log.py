@@ -309,6 +309,15 @@ def _log_scalars(rec, idx, n: int, scalars: Mapping[str, np.ndarray], names: Map
             rec.log(path, rr.SeriesLines(names=series), static=True, strict=True)
 
 
+def _grpc_url(address: str) -> str:
+    """``host:port`` -> ``rerun+http://host:port/proxy``; full rerun URLs pass unchanged."""
+    if "://" in address:
+        return address
+    if ":" not in address:
+        raise ValueError(f"connect: expected HOST:PORT or a rerun+http:// URL, got {address!r}")
+    return f"rerun+http://{address}/proxy"
+
+
 def record_replay(
     path: str | os.PathLike[str] | None,
     *,
@@ -347,8 +356,8 @@ def record_replay(
     scalars: ``key -> (n,) or (n, k)`` series, logged under ``/plots/<key>``; scalar_names: series names for
         multi-column keys. summary_markdown: shown in the summary panel (the pressure legend is appended).
     blueprint: a ``rerun.blueprint.Blueprint`` to send (default :func:`msk.record.blueprint.replay_blueprint`).
-    spawn: also start a viewer and stream to it; connect: also stream to a viewer at this gRPC URL
-        (e.g. ``rerun+http://127.0.0.1:9876/proxy``).
+    spawn: also start a viewer and stream to it; connect: also stream to a running viewer at ``HOST:PORT`` or a
+        rerun URL (``rerun+http://127.0.0.1:9876/proxy``).
     """
     time = np.asarray(time, dtype=np.float64)
     if time.ndim != 1 or len(time) == 0 or not np.all(np.isfinite(time)):
@@ -378,7 +387,7 @@ def record_replay(
         rr.spawn(connect=False)
         sinks.append(rr.GrpcSink())
     if connect is not None:
-        sinks.append(rr.GrpcSink(connect))
+        sinks.append(rr.GrpcSink(_grpc_url(connect)))
 
     def _record(file_path: Path | None) -> None:
         all_sinks = sinks + ([rr.FileSink(file_path)] if file_path is not None else [])

@@ -3,44 +3,17 @@
 from __future__ import annotations
 
 import numpy as np
-import pyarrow as pa
 import pytest
 import rerun as rr
 
 from msk.record import BodyPoses, MusclePaths, PressureScale, SceneMesh, record_replay
 from msk.record.blueprint import DEFAULT_BLUEPRINT_PATH, replay_blueprint, write_blueprint
 from msk.record.colormap import NO_CONTACT_RGBA, pack_rgba
+from msk.record.readback import read_replay
 
 N = 9
 TETRA_V = np.array([[0.0, 0.0, 0.0], [0.02, 0.0, 0.0], [0.0, 0.02, 0.0], [0.0, 0.0, 0.02]])
 TETRA_F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
-
-
-def _read(path, blueprint=False):
-    """entity path -> {"static": {column: value}, "frames": {column: [per-row values]}} from an .rrd/.rbl."""
-    reader = rr.chunk.RrdReader(path)
-    store = reader.blueprints()[0] if blueprint else None
-    out: dict[str, dict] = {}
-    for chunk in reader.stream(store=store):
-        entry = out.setdefault(chunk.entity_path, {"static": {}, "frames": {}})
-        batch = chunk.to_record_batch()
-        rows = {}
-        for name, column in zip(batch.schema.names, batch.columns):
-            if pa.types.is_duration(column.type) or pa.types.is_timestamp(column.type):
-                column = column.cast(pa.int64())  # integer nanoseconds (to_pylist would round to microseconds)
-            rows[name] = column.to_pylist()
-        rows.pop("rerun.controls.RowId")
-        if chunk.is_static:
-            entry["static"].update({k: v[-1] for k, v in rows.items()})
-        else:
-            for k, v in rows.items():
-                entry["frames"].setdefault(k, []).extend(v)
-    return out
-
-
-def _sorted_frames(entry):
-    order = np.argsort(entry["frames"]["frame"])
-    return {k: [v[i] for i in order] for k, v in entry["frames"].items()}
 
 
 @pytest.fixture(scope="module")
@@ -75,7 +48,7 @@ def synthetic():
 def replay(synthetic, tmp_path_factory):
     path = tmp_path_factory.mktemp("replay") / "run.rrd"
     assert record_replay(path, **synthetic) == path
-    return _read(path), path
+    return read_replay(path), path
 
 
 def test_entities_and_timelines(replay, synthetic):
@@ -84,13 +57,13 @@ def test_entities_and_timelines(replay, synthetic):
                          "world/contact/surface", "plots/hip_force_bw", "plots/pressure_mpa/peak",
                          "plots/reserves/hip_flexion_r"]
     for entity in expected_temporal:
-        frames = _sorted_frames(data["/" + entity])
+        frames = data["/" + entity].frames
         assert frames["frame"] == list(range(N)), entity
         # duration timelines hold integer nanoseconds (rerun truncates seconds * 1e9); cycle_pct: 1 s == 1 %
         np.testing.assert_array_equal(frames["time"], (synthetic["time"] * 1e9).astype(np.int64))
         np.testing.assert_array_equal(frames["cycle_pct"], (synthetic["cycle_percent"] * 1e9).astype(np.int64))
     for entity in ["world", r"world/bodies/femur\ r/bone", "world/contact", "world/contact/colorbar", "summary"]:
-        assert data["/" + entity]["static"], entity
+        assert data["/" + entity].static, entity
     reader = rr.chunk.RrdReader(path)
     assert [s.application_id for s in reader.recordings()] == ["hipcontact"]
     assert len(reader.blueprints()) == 1
@@ -99,17 +72,17 @@ def test_entities_and_timelines(replay, synthetic):
 def test_hip_force_and_pressure_are_the_inputs(replay, synthetic):
     data, _ = replay
     f = synthetic["hip_force_bw"]
-    plot = np.array(_sorted_frames(data["/plots/hip_force_bw"])["Scalars:scalars"])
+    plot = np.array(data["/plots/hip_force_bw"].frames["Scalars:scalars"])
     np.testing.assert_array_equal(plot[:, :3], f)  # float64 end to end: exact
     np.testing.assert_array_equal(plot[:, 3], np.linalg.norm(f, axis=1))
-    assert data["/plots/hip_force_bw"]["static"]["SeriesLines:names"] == ["Fx", "Fy", "Fz", "|F|"]
-    arrow = _sorted_frames(data["/world/hip_force"])
+    assert data["/plots/hip_force_bw"].static["SeriesLines:names"] == ["Fx", "Fy", "Fz", "|F|"]
+    arrow = data["/world/hip_force"].frames
     vec = np.array(arrow["Arrows3D:vectors"])[:, 0]
     np.testing.assert_array_equal(vec, (f * 0.05 / 100).astype(np.float32))  # stored as float32
     tip = np.array(arrow["Arrows3D:origins"])[:, 0] + vec
     np.testing.assert_allclose(tip, synthetic["hip_force_origin"], atol=1e-7)  # the tip is at the head centre
     assert [lab[0] for lab in arrow["Arrows3D:labels"]] == [f"{m:.0f} %BW" for m in np.linalg.norm(f, axis=1)]
-    peak = np.array(_sorted_frames(data["/plots/pressure_mpa/peak"])["Scalars:scalars"])[:, 0]
+    peak = np.array(data["/plots/pressure_mpa/peak"].frames["Scalars:scalars"])[:, 0]
     np.testing.assert_array_equal(peak, synthetic["scalars"]["pressure_mpa/peak"])
 
 
@@ -117,12 +90,12 @@ def test_bodies_and_meshes(replay, synthetic):
     data, _ = replay
     bodies = synthetic["bodies"]
     for b, name in enumerate(["pelvis", r"femur\ r"]):
-        fr = _sorted_frames(data[f"/world/bodies/{name}"])
+        fr = data[f"/world/bodies/{name}"].frames
         np.testing.assert_array_equal(np.array(fr["Transform3D:translation"])[:, 0],
                                       bodies.world_position[:, b].astype(np.float32))
         q_xyzw = np.array(fr["Transform3D:quaternion"])[:, 0]
         np.testing.assert_array_equal(q_xyzw, bodies.world_quat_wxyz[:, b][:, [1, 2, 3, 0]].astype(np.float32))
-    mesh = data[r"/world/bodies/femur\ r/bone"]["static"]
+    mesh = data[r"/world/bodies/femur\ r/bone"].static
     np.testing.assert_array_equal(np.array(mesh["Mesh3D:vertex_positions"]), TETRA_V.astype(np.float32))
     np.testing.assert_array_equal(np.array(mesh["Mesh3D:triangle_indices"]), TETRA_F)
     np.testing.assert_array_equal(np.array(mesh["Transform3D:translation"][0]),
@@ -136,14 +109,14 @@ def test_bodies_and_meshes(replay, synthetic):
 def test_muscle_paths_ragged(replay, synthetic):
     data, _ = replay
     muscles = synthetic["muscles"]
-    fr = _sorted_frames(data["/world/muscles"])
+    fr = data["/world/muscles"].frames
     counts = muscles.counts()
     for i in range(N):
         strips = fr["LineStrips3D:strips"][i]
         assert [len(s) for s in strips] == list(counts[i])
         for j, s in enumerate(strips):
             np.testing.assert_array_equal(np.array(s), muscles.points[i, j, : counts[i, j]].astype(np.float32))
-    assert data["/world/muscles"]["static"]["LineStrips3D:labels"] == list(muscles.names)
+    assert data["/world/muscles"].static["LineStrips3D:labels"] == list(muscles.names)
     colors = np.array(fr["LineStrips3D:colors"], dtype=np.uint32)
     red = (colors >> 24) & 0xFF
     # redder with more activation, within every frame
@@ -155,7 +128,7 @@ def test_muscle_paths_ragged(replay, synthetic):
 def test_contact_face_colours_on_fixed_scale(replay, synthetic):
     data, _ = replay
     p = synthetic["face_pressure_pa"]
-    colors = np.array(_sorted_frames(data["/world/contact/surface"])["Mesh3D:vertex_colors"], dtype=np.uint32)
+    colors = np.array(data["/world/contact/surface"].frames["Mesh3D:vertex_colors"], dtype=np.uint32)
     assert colors.shape == (N, 3 * len(TETRA_F))  # unshared vertices, 3 per face
     face_colors = colors[:, ::3]
     assert np.all(colors[:, 1::3] == face_colors) and np.all(colors[:, 2::3] == face_colors)
@@ -168,9 +141,9 @@ def test_contact_face_colours_on_fixed_scale(replay, synthetic):
     level = np.clip(np.rint(p / 10e6 * 255), 0, 255).astype(int)
     lut = pack_rgba(np.round(matplotlib.colormaps["viridis"](np.linspace(0, 1, 256)) * 255).astype(np.uint8))
     np.testing.assert_array_equal(face_colors[:, 1:], lut[level[:, 1:]])
-    bar = data["/world/contact/colorbar"]["static"]
+    bar = data["/world/contact/colorbar"].static
     assert "10 MPa" in bar["Boxes3D:labels"] and "0 MPa" in bar["Boxes3D:labels"]
-    text = data["/summary"]["static"]["TextDocument:text"][0]
+    text = data["/summary"].static["TextDocument:text"][0]
     assert text.startswith("# Run summary") and "0 to 10 MPa" in text
 
 
@@ -179,8 +152,8 @@ def test_vertex_colouring_of_uniform_pressure(tmp_path):
     p = np.full((2, len(TETRA_F)), 4e6)
     path = record_replay(tmp_path / "v.rrd", time=[0.0, 0.1], contact_mesh=(TETRA_V, TETRA_F), face_pressure_pa=p,
                          pressure_scale=PressureScale(8.0), pressure_coloring="vertex")
-    data = _read(path)
-    colors = np.array(_sorted_frames(data["/world/contact/surface"])["Mesh3D:vertex_colors"], dtype=np.uint32)
+    data = read_replay(path)
+    colors = np.array(data["/world/contact/surface"].frames["Mesh3D:vertex_colors"], dtype=np.uint32)
     assert colors.shape == (2, len(TETRA_V))
     assert np.all(colors == PressureScale(8.0).colors(np.array([4e6]))[0])
 
@@ -208,20 +181,20 @@ def test_refuses_mismatched_inputs(tmp_path, synthetic):
 def _views(data):
     views = {}
     for entity, entry in data.items():
-        if entity.startswith("/view/") and "ViewBlueprint:display_name" in entry["frames"]:
-            f = entry["frames"]
+        if entity.startswith("/view/") and "ViewBlueprint:display_name" in entry.frames:
+            f = entry.frames
             views[f["ViewBlueprint:display_name"][-1][0]] = (f["ViewBlueprint:class_identifier"][-1][0],
                                                              f["ViewBlueprint:space_origin"][-1][0])
     return views
 
 
 def test_shipped_blueprint_loads_and_matches_code(tmp_path):
-    shipped = _read(DEFAULT_BLUEPRINT_PATH, blueprint=True)
-    fresh = _read(write_blueprint(tmp_path / "bp.rbl"), blueprint=True)
+    shipped = read_replay(DEFAULT_BLUEPRINT_PATH, blueprint=True)
+    fresh = read_replay(write_blueprint(tmp_path / "bp.rbl"), blueprint=True)
     assert _views(shipped) == _views(fresh)
     views = _views(shipped)
     assert views["Hip replay"] == ("3D", "/world")
     assert views["Hip force (%BW)"] == ("TimeSeries", "/plots/hip_force_bw")
     assert views["Summary"] == ("TextDocument", "/summary")
-    assert shipped["/time_panel"]["frames"]["TimePanelBlueprint:timeline"][-1] == ["cycle_pct"]
+    assert shipped["/time_panel"].frames["TimePanelBlueprint:timeline"][-1] == ["cycle_pct"]
     assert isinstance(replay_blueprint(), rr.blueprint.Blueprint)
