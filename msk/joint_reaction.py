@@ -10,10 +10,12 @@ subtree boundary (a wrapping arc pushes on its geom's body through its two tange
 affine in the tensions, ``R = A T + b``: :func:`reaction_maps` builds ``(A, b)`` (build) and
 :func:`joint_reactions` evaluates them (solve), so the same ``A, b`` serve the ``min_hip_force`` criterion.
 
-For the hips a second, independent method is the default: the analysis model has three virtual slides after
-the hip hinges (femur-frame axes, zero displacement); inverse dynamics assigns them exactly the reaction, with
-the ground reaction and muscles entering through their Jacobians on the slide dofs (``A = dL/ds``). The two
-methods agree to rounding (tested).
+A second, independent method is the default ("slides"): in the analysis model three translational dofs sit
+between parent and child at zero displacement (hips: three virtual slides after the hip hinges, femur-frame
+axes; knees: MyoLeg's two dependent knee translations plus one virtual slide normal to them). Inverse dynamics
+(constraints off) assigns each slide ``s_i = a_i . R`` exactly, with the ground reaction and the muscles
+entering through their Jacobians on the slide dofs (``dL/ds``); with the world axes ``a_i`` stacked,
+``R = [a]^-1 (s_ID - s_GRF + (dL/ds)^T T)``. The two methods agree to rounding (tested).
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ from .inverse_dynamics import ground_reaction_qfrc, set_analysis_state
 from .kinematics import States
 from .model import PELVIS_BODY, MskModel, _subtree
 from .motion import GroundReaction
-from .muscle_problem import muscle_frame
+from .muscle_problem import muscle_lengths_jacobian
 
 __all__ = ["ReactionMap", "ReactionMaps", "HipReaction", "KneeReaction", "JointReactions", "reaction_maps",
            "joint_reactions", "muscle_subtree_directions"]
@@ -128,10 +130,10 @@ def _grf_on_subtree(model: MskModel, grfs, mask, k) -> np.ndarray:
 
 
 def reaction_maps(model: MskModel, states: States, ground_reactions: tuple[GroundReaction, ...] = (), *,
-                  hip_method: str = "slides") -> ReactionMaps:
-    """Affine maps (A, b) of the hip and knee reactions, per frame. hip_method: "slides" or "newton_euler"."""
-    if hip_method not in ("slides", "newton_euler"):
-        raise ValueError(f"hip_method must be 'slides' or 'newton_euler', got {hip_method!r}")
+                  method: str = "slides") -> ReactionMaps:
+    """Affine maps (A, b) of the hip and knee reactions, per frame. method: "slides" or "newton_euler"."""
+    if method not in ("slides", "newton_euler"):
+        raise ValueError(f"method must be 'slides' or 'newton_euler', got {method!r}")
     m = model.analysis_model
     d = mujoco.MjData(m)
     idx = model.analysis_index()
@@ -151,17 +153,19 @@ def reaction_maps(model: MskModel, states: States, ground_reactions: tuple[Groun
         mujoco.mj_inverse(m, d)
         mujoco.mj_rnePostConstraint(m, d)
         rot_pelvis[k] = d.xmat[pelvis].reshape(3, 3)
-        slides = hip_method == "slides"
+        slides = method == "slides"
         if slides:
-            dldq, _, _ = muscle_frame(m, d)
+            dldq = muscle_lengths_jacobian(m, d)
             qfrc = d.qfrc_inverse - ground_reaction_qfrc(model, d, ground_reactions, k)
         for j in joints:
             world_from_child = d.xmat[cid[j]].reshape(3, 3)
             rot[j][k] = world_from_child
             if slides and j in idx["reaction"]:
                 dofs = idx["reaction"][j]
-                A[j][k] = dldq[:, dofs].T
-                b[j][k] = qfrc[dofs]
+                world_from_slides = np.linalg.inv(d.xaxis[idx["reaction_joints"][j]])
+                child_from_slides = world_from_child.T @ world_from_slides
+                A[j][k] = child_from_slides @ dldq[:, dofs].T
+                b[j][k] = child_from_slides @ qfrc[dofs]
             else:
                 u = muscle_subtree_directions(m, d, masks[j])
                 A[j][k] = -(world_from_child.T @ u.T)

@@ -4,8 +4,9 @@
 independent coordinates and MyoLeg's knee coupling (dependent knee/patella dofs are polynomials of the knee
 angle, held by joint equality constraints), and a second *analysis* model used by inverse dynamics and joint
 reactions (see :mod:`msk.joint_reaction`): the same model with three virtual slide joints appended after the
-hip hinges of each femur (femur-frame axes, at the hip centre, zero displacement), and with dof armature
-removed (a simulation stabiliser, not anatomy).
+hip hinges of each femur (femur-frame axes, at the hip centre, zero displacement), one virtual slide on each
+tibia (normal to its two dependent knee translations), dof armature removed (a simulation stabiliser, not
+anatomy) and constraints, springs and dampers disabled (``opt.disableflags``).
 
 Independent degrees of freedom (20 for MyoLeg): the free joint's six dofs (``root_tx, root_ty, root_tz``:
 world-frame translation of the ``Full Body`` origin; ``root_rx, root_ry, root_rz``: angular velocity in the
@@ -34,10 +35,12 @@ ROOT_DOF_NAMES = ("root_tx", "root_ty", "root_tz", "root_rx", "root_ry", "root_r
 SIDES = ("r", "l")
 _COORDS_PER_SIDE = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle",
                     "subtalar_angle", "mtp_angle")
-#: Joints whose reaction is reported: (name, child body). The hips also get virtual slides in the analysis model
-#: (MuJoCo allows at most 6 dofs a body, so the 5-dof tibia cannot take three more: knees use Newton-Euler only).
+#: Joints whose reaction is reported: (name, child body). In the analysis model each hip gets three virtual slides
+#: (femur-frame axes); MuJoCo allows at most 6 dofs a body, so the 5-dof tibia gets one slide normal to its two
+#: existing (dependent) knee translations, and those three translation dofs measure the knee reaction.
 REACTION_JOINTS = tuple((f"{j}_{s}", f"{b}_{s}") for s in SIDES for j, b in (("hip", "femur"), ("knee", "tibia")))
 SLIDE_JOINTS = tuple((f"hip_{s}", f"femur_{s}") for s in SIDES)
+KNEE_TRANSLATIONS = ("knee_angle_translation2", "knee_angle_translation1")
 _AXES = ("x", "y", "z")
 
 
@@ -102,6 +105,15 @@ def _add_reaction_slides(spec: mujoco.MjSpec) -> None:
             axis[k] = 1.0
             b.add_joint(name=f"{joint}_reaction_{ax}", type=mujoco.mjtJoint.mjJNT_SLIDE, axis=axis, pos=[0, 0, 0],
                         limited=mujoco.mjtLimited.mjLIMITED_FALSE, damping=0.0, armature=0.0)
+    for side in SIDES:
+        b = spec.body(f"tibia_{side}")
+        t2, t1 = (spec.joint(f"{n}_{side}") for n in KNEE_TRANSLATIONS)
+        if b is None or t2 is None or t1 is None:
+            continue
+        normal = np.cross(np.array(t2.axis, dtype=float), np.array(t1.axis, dtype=float))
+        b.add_joint(name=f"knee_{side}_reaction_n", type=mujoco.mjtJoint.mjJNT_SLIDE,
+                    axis=normal / np.linalg.norm(normal), pos=[0, 0, 0],
+                    limited=mujoco.mjtLimited.mjLIMITED_FALSE, damping=0.0, armature=0.0)
     for j in spec.joints:
         j.armature = 0.0
 
@@ -293,7 +305,7 @@ class MskModel:
 
     # ---------------------------------------------------------------- analysis model maps
     def analysis_index(self) -> dict:
-        """Index maps from the base model to the analysis model: qpos (nq,), dof (nv,), hip slide dofs."""
+        """Index maps base -> analysis model: qpos (nq,), dof (nv,); reaction joints/dofs per joint name."""
         if "analysis" in self._cache:
             return self._cache["analysis"]
         m, a = self.model, self.analysis_model
@@ -304,9 +316,16 @@ class MskModel:
             nd = {0: 6, 1: 3}.get(int(m.jnt_type[j]), 1)
             qmap[m.jnt_qposadr[j]:m.jnt_qposadr[j] + nq] = a.jnt_qposadr[ja] + np.arange(nq)
             vmap[m.jnt_dofadr[j]:m.jnt_dofadr[j] + nd] = a.jnt_dofadr[ja] + np.arange(nd)
-        rxn = {name: np.array([a.jnt_dofadr[self.joint_id(f"{name}_reaction_{ax}", analysis=True)] for ax in _AXES])
-               for name, body in SLIDE_JOINTS if mujoco.mj_name2id(a, mujoco.mjtObj.mjOBJ_BODY, body) >= 0}
-        out = dict(qpos=qmap, dof=vmap, reaction=rxn, reaction_body={n: b for n, b in REACTION_JOINTS})
+        names = {f"hip_{s}": [f"hip_{s}_reaction_{ax}" for ax in _AXES] for s in SIDES}
+        names.update({f"knee_{s}": [f"{n}_{s}" for n in KNEE_TRANSLATIONS] + [f"knee_{s}_reaction_n"] for s in SIDES})
+        rxn_joints = {}
+        for name, joints in names.items():
+            ids = [mujoco.mj_name2id(a, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joints]
+            if min(ids) >= 0:
+                rxn_joints[name] = np.array(ids)
+        rxn = {name: a.jnt_dofadr[ids] for name, ids in rxn_joints.items()}
+        out = dict(qpos=qmap, dof=vmap, reaction=rxn, reaction_joints=rxn_joints,
+                   reaction_body={n: b for n, b in REACTION_JOINTS})
         self._cache["analysis"] = out
         return out
 

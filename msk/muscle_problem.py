@@ -22,7 +22,7 @@ from .kinematics import States
 from .model import MskModel
 from .so_problem import MuscleProblem
 
-__all__ = ["MuscleProblem", "build_muscle_problem", "max_isometric_force", "muscle_frame"]
+__all__ = ["MuscleProblem", "build_muscle_problem", "max_isometric_force", "muscle_frame", "muscle_lengths_jacobian"]
 
 
 def max_isometric_force(m: mujoco.MjModel) -> np.ndarray:
@@ -33,12 +33,17 @@ def max_isometric_force(m: mujoco.MjModel) -> np.ndarray:
     return f0
 
 
-def muscle_frame(m: mujoco.MjModel, d: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(dL/dq dense (nu, nv), force_gain (nu,), force_passive (nu,)) for the current ``d`` (after mj_forward)."""
+def muscle_lengths_jacobian(m: mujoco.MjModel, d: mujoco.MjData) -> np.ndarray:
+    """dL/dq of every muscle-tendon path, dense (nu, nv), for the current ``d`` (after its position stage)."""
     dense = np.zeros((m.nu, m.nv))
     mujoco.mju_sparse2dense(dense, d.actuator_moment, d.moment_rownnz, d.moment_rowadr, d.moment_colind)
+    return dense / m.actuator_gear[:, 0:1]  # actuator_moment = gear * dL/dq for a tendon transmission
+
+
+def muscle_frame(m: mujoco.MjModel, d: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(dL/dq dense (nu, nv), force_gain (nu,), force_passive (nu,)) for the current ``d`` (after mj_forward)."""
+    dldq = muscle_lengths_jacobian(m, d)
     gear = m.actuator_gear[:, 0:1]
-    dldq = dense / gear  # actuator_moment = gear * dL/dq for a tendon transmission
     gain = np.empty(m.nu)
     bias = np.empty(m.nu)
     for i in range(m.nu):

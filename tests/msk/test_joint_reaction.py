@@ -72,7 +72,7 @@ def test_static_pendulum_with_wrapping_muscle_closed_form():
     expected_world = 3.0 * np.array([0, 0, 9.81]) - tension * u
     femur_from_world = d.xmat[mm.body_id("femur_r")].reshape(3, 3).T
     for method in ("slides", "newton_euler"):
-        maps = reaction_maps(mm, st, hip_method=method)
+        maps = reaction_maps(mm, st, method=method)
         jr = joint_reactions(mm, maps, np.array([[tension]]))
         np.testing.assert_allclose(jr.hip_r.force_world[0], expected_world, rtol=1e-12, atol=1e-10)
         np.testing.assert_allclose(jr.hip_r.force_femur[0], femur_from_world @ expected_world, atol=1e-10)
@@ -105,19 +105,20 @@ def gait_like(mm):
     return st, (grf,), tensions
 
 
-def test_hip_slides_equal_newton_euler(mm, gait_like):
+@pytest.mark.parametrize("joint", ["hip", "knee"])
+def test_slides_equal_newton_euler(mm, gait_like, joint):
     st, grfs, tensions = gait_like
-    a = reaction_maps(mm, st, grfs, hip_method="slides")
-    b = reaction_maps(mm, st, grfs, hip_method="newton_euler")
+    a = reaction_maps(mm, st, grfs, method="slides")
+    b = reaction_maps(mm, st, grfs, method="newton_euler")
     for side in "rl":
-        ra, rb = a.get(f"hip_{side}"), b.get(f"hip_{side}")
+        ra, rb = a.get(f"{joint}_{side}"), b.get(f"{joint}_{side}")
         fa, fb = ra.force(tensions), rb.force(tensions)
         assert np.abs(fa - fb).max() < 1e-9 * np.abs(fa).max()
         np.testing.assert_allclose(ra.A, rb.A, atol=1e-12)
-    # muscles that do not cross the hip do not load it
-    crossing = set(mm.muscles_crossing("hip_r"))
+    # muscles that do not cross the joint do not load it
+    crossing = set(mm.muscles_crossing(f"{joint}_r"))
     others = [i for i, n in enumerate(mm.muscle_names) if n not in crossing]
-    assert np.abs(a.hip_r.A[:, :, others]).max() < 1e-12
+    assert np.abs(a.get(f"{joint}_r").A[:, :, others]).max() < 1e-12
 
 
 def test_newton_euler_inertial_sum_matches_mujoco_cfrc_int(mm, gait_like):
