@@ -242,7 +242,7 @@ def check_forces(forces, n_frames_name="forces") -> np.ndarray:
 
 
 class _State:
-    __slots__ = ("x", "d", "idx", "jt", "pa", "k", "energy", "r", "rn")
+    __slots__ = ("x", "d", "idx", "jt", "pa", "k", "energy", "r", "rn", "strain")
 
 
 def _evaluate(bed, gap, law, force, x, rotation) -> _State:
@@ -258,6 +258,7 @@ def _evaluate(bed, gap, law, force, x, rotation) -> _State:
     p, k = law.pressure(da, ha)
     st.x, st.d, st.idx, st.jt = x, d, idx, jt
     st.pa, st.k = p * aa, k * aa
+    st.strain = float((da / ha).max(initial=0.0))
     st.energy = float(aa @ law.energy_density(da, ha)) - float(force @ x)
     st.r = force - st.jt @ st.pa
     st.rn = float(np.linalg.norm(st.r))
@@ -276,7 +277,8 @@ def _gap_closing(bed, gap, law, force, st: _State):
     probe = 1e-3 * bed.thickness[facing]
     _, k0 = law.pressure(probe, bed.thickness[facing])
     stiff = float(np.sum(k0 * bed.areas[facing] * rate[facing] ** 2))
-    return st.x + (max(t_touch, 0.0) + np.linalg.norm(force) / stiff) * e
+    advance = min(float(np.linalg.norm(force)) / stiff, 0.5 * float(bed.thickness.min()))
+    return st.x + (max(t_touch, 0.0) + advance) * e
 
 
 def solve_frame(
@@ -308,6 +310,7 @@ def solve_frame(
         return summarise_frame(bed, np.zeros(n), x, d, force, iterations=0, status=SolveStatus.ZERO_LOAD)
     fmag = float(np.linalg.norm(force))
     st = _evaluate(bed, gap, law, force, x, rotation)
+    hmax = float(bed.thickness.max())
     status, it = SolveStatus.FAILED, 0
     for it in range(1, max_iter + 1):
         if st.rn <= tol * fmag:
@@ -323,12 +326,19 @@ def solve_frame(
         H = (st.jt * st.k) @ st.jt.T
         H += np.eye(3) * (1e-12 * np.trace(H) + 1e-300)
         dx = np.linalg.solve(H, st.r)
+        step = float(np.linalg.norm(dx))
+        if step > hmax:  # trust region: the head cannot travel further than a layer thickness in one step
+            dx *= hmax / step
         slope = float(st.r @ dx)  # = -dPi/dalpha at alpha = 0, > 0
         alpha, accepted = 1.0, False
         for _ in range(40):
             tr = _evaluate(bed, gap, law, force, st.x + alpha * dx, rotation)
             noise = 1e-13 * (abs(st.energy) + fmag * np.linalg.norm(st.x) + 1e-30)
-            if tr.energy <= st.energy - 1e-4 * alpha * slope or (abs(tr.energy - st.energy) <= noise and tr.rn < st.rn):
+            if tr.strain >= 1.0:  # the head would pass through the layer: infeasible, shorten the step
+                pass
+            elif tr.energy <= st.energy - 1e-4 * alpha * slope or (
+                abs(tr.energy - st.energy) <= noise and tr.rn < st.rn
+            ):
                 accepted = True
                 break
             alpha *= 0.5
@@ -338,7 +348,7 @@ def solve_frame(
     else:
         if st.rn <= tol * fmag:
             status = SolveStatus.CONVERGED
-    if st.d.size and np.any(st.d >= bed.thickness):
+    if np.any(st.d >= bed.thickness) or (status == SolveStatus.FAILED and st.strain > 0.9):
         i = int(np.argmax(st.d / bed.thickness))
         raise LoadError(
             f"{where}: |F| = {fmag:.6g} N pushes the head through the layer (overlap {st.d[i]:.4g} m >= "
