@@ -85,6 +85,7 @@ def build_parser() -> argparse.ArgumentParser:
     ln.add_argument("--body-weight", type=_positive(float), default=None,
                     help="body weight [N]: the file's forces are in %%BW")
     ln.add_argument("--side", choices=("r", "l"), default="r")
+    ln.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_implant_args(ln)
     _add_output_args(ln, "out-liner")
 
