@@ -1,0 +1,244 @@
+"""Compare our hip contact force (HCF) and static-optimisation speed with OpenSim on the subject01 walking trial.
+
+Ours: ``msk.pipeline.simulate`` on the Rajagopal-generic IK + ground reactions of ../shared/reference/subject01_walk.
+Peer: when ``import opensim`` works (``pip install opensim``, an optional peer, never a dependency), OpenSim 4.6
+AnalyzeTool StaticOptimization + JointReaction on Rajagopal2016.osim with the same files (reserve actuators of
+optimal force 1 N m on the leg coordinates, as ours; pelvis residuals of 1e4 so they are nearly free, as our
+pelvis dofs are excluded from static optimisation). Without opensim: OpenSim's own tutorial output for the
+Gait2392 model (a different model, so only a plausibility check) -- the report says which.
+
+Printed: |HCF| [BW] at each stance peak (first / second half of right stance), RMS difference over stance,
+seconds per frame of each static optimisation, and the ratio.
+
+    python scripts/compare_opensim.py [--reference ../shared/reference] [--no-opensim]
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import math
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+GRAVITY = 9.80665
+#: right heel strike and toe-off of subject01_walk1 [s] (../shared/reference/README.md)
+RIGHT_STANCE = (0.618, 1.409)
+TRIAL = "subject01_walk"
+IK_FILE, GRF_FILE, GRF_XML = ("subject01_walk1_rajagopal_generic_ik.mot", "subject01_walk1_grf.mot",
+                              "subject01_walk1_grf.xml")
+
+
+@dataclass(frozen=True)
+class HipForceSeries:
+    """Right hip contact force magnitude over time from one method."""
+
+    label: str
+    time: np.ndarray        # [s], (n,)
+    force_bw: np.ndarray    # |HCF| [BW], (n,)
+    so_seconds_per_frame: float | None
+
+
+def opensim_available() -> bool:
+    return importlib.util.find_spec("opensim") is not None
+
+
+def _hip_magnitude(path: Path, body_weight_n: float, label: str, seconds: float | None) -> HipForceSeries:
+    from msk.io.opensim import read_opensim_table
+
+    table = read_opensim_table(path)
+    cols = [table.labels.index(f"hip_r_on_femur_r_in_femur_r_f{a}") for a in "xyz"]
+    return HipForceSeries(label, table.time, np.linalg.norm(table.data[:, cols], axis=1) / body_weight_n, seconds)
+
+
+def _rows(path: Path) -> int:
+    lines = path.read_text().splitlines()
+    return sum(1 for line in lines[lines.index("endheader") + 2:] if line.strip())
+
+
+def opensim_worker(reference: Path, t0: float, t1: float, workdir: Path) -> dict[str, float]:
+    """Runs in its own process (opensim's bundled casadi clashes with the casadi wheel in one process)."""
+    import opensim as osim
+
+    osim.Logger.setLevelString("error")
+    walk = reference / TRIAL
+    model = osim.Model(str(reference / "rajagopal2016" / "Rajagopal2016.osim"))
+    model.initSystem()
+    mass = model.getTotalMass(model.getWorkingState())
+    coords = model.getCoordinateSet()
+    upper = ("lumbar", "arm", "elbow", "pro_sup", "wrist")   # already driven by the model's CoordinateActuators
+    for i in range(coords.getSize()):
+        c = coords.get(i)
+        name = c.getName()
+        if c.get_locked() or name.endswith("_beta") or name.startswith(upper):
+            continue
+        reserve = osim.CoordinateActuator(name)
+        reserve.setName(f"reserve_{name}")
+        reserve.setOptimalForce(1e4 if name.startswith("pelvis") else 1.0)
+        reserve.setMinControl(-math.inf)
+        reserve.setMaxControl(math.inf)
+        model.addForce(reserve)
+    model.finalizeConnections()
+    model.printToXML(str(workdir / "model.osim"))
+    loads = osim.ExternalLoads(str(walk / GRF_XML), True)
+    loads.setDataFileName(str(walk / GRF_FILE))
+    loads.printToXML(str(workdir / "grf.xml"))
+
+    def analyze(name: str, analysis, start: float, end: float) -> float:
+        tool = osim.AnalyzeTool()
+        tool.setName(name)
+        tool.setModelFilename(str(workdir / "model.osim"))
+        tool.setCoordinatesFileName(str(walk / IK_FILE))
+        tool.setLowpassCutoffFrequency(-1)   # the IK file is already filtered (its header says so)
+        tool.setExternalLoadsFileName(str(workdir / "grf.xml"))
+        tool.setInitialTime(start)
+        tool.setFinalTime(end)
+        tool.setResultsDir(str(workdir))
+        analysis.setStartTime(start)
+        analysis.setEndTime(end)
+        tool.getAnalysisSet().cloneAndAppend(analysis)
+        tool.printToXML(str(workdir / f"{name}_setup.xml"))
+        runner = osim.AnalyzeTool(str(workdir / f"{name}_setup.xml"))
+        tic = time.perf_counter()
+        runner.run()
+        return time.perf_counter() - tic
+
+    so = osim.StaticOptimization()
+    so.setName("SO")
+    so.setUseModelForceSet(True)
+    so.setActivationExponent(2)
+    so.setUseMusclePhysiology(True)
+    so.setConvergenceCriterion(1e-4)
+    so.setMaxIterations(100)
+    t_short = analyze("so_short", so, t0, t0 + 0.02)
+    t_full = analyze("so", so, t0, t1)
+    jr = osim.JointReaction()
+    jr.setName("JR")
+    jr.setForcesFileName(str(workdir / "so_SO_force.sto"))
+    for setter, values in ((jr.setJointNames, ["hip_r"]), (jr.setOnBody, ["child"]), (jr.setInFrame, ["child"])):
+        arr = osim.ArrayStr()
+        for v in values:
+            arr.append(v)
+        setter(arr)
+    analyze("jr", jr, t0, t1)
+    return {"mass": mass, "t_short": t_short, "t_full": t_full,
+            "n_short": _rows(workdir / "so_short_SO_force.sto"), "n_full": _rows(workdir / "so_SO_force.sto")}
+
+
+def run_opensim(reference: Path, t0: float, t1: float, workdir: Path, out=sys.stdout) -> HipForceSeries:
+    """OpenSim 4.6 SO + JR on Rajagopal2016 between t0 and t1 (child process); SO s/frame from two windows."""
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--opensim-worker", str(reference), str(t0), str(t1),
+           str(workdir)]
+    done = subprocess.run(cmd, check=True, capture_output=True, text=True)
+    info = json.loads(done.stdout.strip().splitlines()[-1])
+    per_frame = (info["t_full"] - info["t_short"]) / max(info["n_full"] - info["n_short"], 1)
+    print(f"OpenSim SO: {info['n_full']} frames in {info['t_full']:.1f} s wall ({info['t_short']:.1f} s for "
+          f"{info['n_short']}): {per_frame * 1e3:.1f} ms/frame after setup", file=out)
+    return _hip_magnitude(workdir / "jr_JR_ReactionLoads.sto", info["mass"] * GRAVITY,
+                          f"OpenSim 4.6 Rajagopal2016 ({info['mass']:.1f} kg), StaticOptimization + JointReaction",
+                          per_frame)
+
+
+def gait2392_reference(reference: Path) -> HipForceSeries:
+    """OpenSim's tutorial JointReaction output (Gait2392 subject01, 72.6 kg); no SO timing."""
+    return _hip_magnitude(reference / TRIAL / "opensim_gait2392_JointReaction_ReactionLoads.sto", 72.6 * GRAVITY,
+                          "OpenSim tutorial output, Gait2392 subject01 (72.6 kg; different model)", None)
+
+
+def stance_peaks(series: HipForceSeries, stance=RIGHT_STANCE) -> tuple[tuple[float, float], tuple[float, float]]:
+    """((time, |HCF|) of the first-half maximum, (time, |HCF|) of the second-half maximum) of right stance."""
+    mid = 0.5 * (stance[0] + stance[1])
+    peaks = []
+    for lo, hi in ((stance[0], mid), (mid, stance[1])):
+        sel = (series.time >= lo) & (series.time <= hi)
+        k = np.flatnonzero(sel)[np.argmax(series.force_bw[sel])]
+        peaks.append((float(series.time[k]), float(series.force_bw[k])))
+    return peaks[0], peaks[1]
+
+
+def report(ours: HipForceSeries, peer: HipForceSeries, out=sys.stdout, stance=RIGHT_STANCE) -> dict[str, float]:
+    """Print peaks, RMS over stance and speed; returns the numbers."""
+    result: dict[str, float] = {}
+    print(f"ours: {ours.label}\npeer: {peer.label}", file=out)
+    for name, (a, b) in zip(("first peak", "second peak"), zip(stance_peaks(ours, stance), stance_peaks(peer, stance))):
+        print(f"  {name:11s}: ours {a[1]:.2f} BW at {a[0]:.3f} s, peer {b[1]:.2f} BW at {b[0]:.3f} s, "
+              f"difference {a[1] - b[1]:+.2f} BW ({(a[1] - b[1]) / b[1] * 100:+.0f} %)", file=out)
+        result[f"{name} ours bw"], result[f"{name} peer bw"] = a[1], b[1]
+    sel = (peer.time >= stance[0]) & (peer.time <= stance[1])
+    ours_on_peer = np.interp(peer.time[sel], ours.time, ours.force_bw)
+    rms = float(np.sqrt(np.mean((ours_on_peer - peer.force_bw[sel]) ** 2)))
+    print(f"  RMS difference over right stance ({sel.sum()} frames): {rms:.2f} BW", file=out)
+    result["rms bw"] = rms
+    if ours.so_seconds_per_frame is not None:
+        print(f"  static optimisation: ours {ours.so_seconds_per_frame * 1e3:.2f} ms/frame", file=out, end="")
+        if peer.so_seconds_per_frame is not None:
+            ratio = peer.so_seconds_per_frame / ours.so_seconds_per_frame
+            print(f", OpenSim {peer.so_seconds_per_frame * 1e3:.1f} ms/frame: ours {ratio:.0f}x faster", file=out)
+            result["speed ratio"] = ratio
+        else:
+            print(" (no OpenSim timing without opensim)", file=out)
+    return result
+
+
+def run_ours(reference: Path, criterion: str = "activation", out=sys.stdout) -> tuple[HipForceSeries, float]:
+    """Our pipeline on the whole trial (no extra filtering: the IK file is filtered, OpenSim gets it as is).
+
+    Returns the right-hip series and the whole pipeline's seconds per frame."""
+    from msk.io.convert import load_opensim_motion
+    from msk.pipeline import simulate
+
+    walk = reference / TRIAL
+    motion = load_opensim_motion(walk / IK_FILE, walk / GRF_FILE, walk / GRF_XML, filter_kinematics_hz=None,
+                                 filter_grf_hz=None)
+    result = simulate(motion, side="r", criterion=criterion)
+    n = len(result.time)
+    t = result.timings
+    sol = result.muscle_solution
+    print(f"ours ({criterion}, solver {sol.solver}): {n} frames; static optimisation {t.static_optimization:.3f} s "
+          f"({t.static_optimization / n * 1e3:.2f} ms/frame incl. casadi build, median solver call "
+          f"{np.median(sol.solve_seconds) * 1e3:.2f} ms); whole pipeline {t.total:.2f} s ({t.total / n * 1e3:.1f} "
+          f"ms/frame); failed frames {list(sol.failed_frames)}; frames with reserves > 1 N m: "
+          f"{len(sol.reserve_frames)}; max |reserve| {np.nanmax(np.abs(sol.reserves)):.2f} N m", file=out)
+    hip = result.hip
+    return HipForceSeries(f"msk pipeline, MyoLeg ({result.body_weight / GRAVITY:.1f} kg), criterion {criterion}",
+                          np.asarray(result.time), hip.magnitude / hip.body_weight,
+                          t.static_optimization / n), t.total / n
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--reference", type=Path, default=Path(__file__).resolve().parents[2] / "shared" / "reference")
+    parser.add_argument("--criterion", default="activation", choices=("activation", "min_hip_force"))
+    parser.add_argument("--no-opensim", action="store_true", help="compare with the stored Gait2392 output only")
+    args = parser.parse_args(argv)
+    if not (args.reference / TRIAL).is_dir():
+        parser.error(f"{args.reference / TRIAL} not found (--reference)")
+    ours, pipeline_per_frame = run_ours(args.reference, args.criterion)
+    peers = []
+    if not args.no_opensim and opensim_available():
+        with tempfile.TemporaryDirectory(prefix="compare_opensim_") as work:
+            peers.append(run_opensim(args.reference, 0.6, 1.42, Path(work)))
+    else:
+        print("opensim is not importable (or --no-opensim): comparing with OpenSim's stored Gait2392 output",
+              file=sys.stdout)
+    peers.append(gait2392_reference(args.reference))
+    for peer in peers:
+        report(ours, peer)
+        if peer.so_seconds_per_frame is not None:
+            print(f"  whole pipeline per frame vs OpenSim SO per frame: "
+                  f"{peer.so_seconds_per_frame / pipeline_per_frame:.0f}x", file=sys.stdout)
+
+
+if __name__ == "__main__":
+    if sys.argv[1:2] == ["--opensim-worker"]:
+        ref_dir, start, end, work_dir = sys.argv[2:6]
+        print(json.dumps(opensim_worker(Path(ref_dir), float(start), float(end), Path(work_dir))))
+    else:
+        main()
