@@ -94,7 +94,8 @@ class SimulationResult:
 
 
 def simulate(motion: Motion, *, model: MskModel | None = None, side: str = "r", criterion: str = "activation",
-             filter_hz: float | None = None, reserve_torque: float = 1.0, include_joint_damping: bool = False,
+             filter_hz: float | None = None, reserve_torque: float = 1.0, reserve_limit: float | None = None,
+             include_joint_damping: bool = False,
              head_radius: float | None = None, solver: str | None = None, raise_on_failure: bool = False,
              progress: Callable[[int, int], None] | None = None) -> SimulationResult:
     """Run the musculoskeletal pipeline on ``motion``.
@@ -102,7 +103,8 @@ def simulate(motion: Motion, *, model: MskModel | None = None, side: str = "r", 
     model: default the generic MyoLeg (:func:`msk.model.default_model`). side: "r" or "l".
     criterion: "activation" (sum of squared activations) or "min_hip_force" (minimise the ``side`` hip force).
     filter_hz: [Hz] low-pass of the kinematics before differentiation (None: no filter).
-    reserve_torque: [N m] reserve actuator strength per coordinate (see :mod:`msk.so_problem`).
+    reserve_torque: [N m] reserve actuator strength per coordinate; reserve_limit: [N m] bound on each reserve
+        (None: unbounded, so no frame is infeasible) (see :mod:`msk.so_problem`).
     head_radius: [m] for the contact point on the head (default: the model's implant head).
     progress: ``progress(done, total)`` per static-optimisation frame.
     """
@@ -124,7 +126,8 @@ def simulate(motion: Motion, *, model: MskModel | None = None, side: str = "r", 
         rm = maps.get(f"hip_{side}")
         hip_map = (rm.A, rm.b)
     solution = solve_static_optimization(problem, criterion=criterion, reserve_torque=reserve_torque,
-                                         hip_force_map=hip_map, solver=solver, progress=progress)
+                                         reserve_limit=reserve_limit, hip_force_map=hip_map, solver=solver,
+                                         progress=progress)
     t5 = clock()
     if raise_on_failure and solution.failed_frames:
         raise InfeasibleFrameError(list(solution.failed_frames), f"motion {motion.name!r}")
