@@ -150,6 +150,11 @@ class RadialHeightMap:
 
         v = np.asarray(vertices, dtype=float)
         f = np.asarray(faces, dtype=np.int64)
+        used, inv = np.unique(f.ravel(), return_inverse=True)  # only vertices that belong to a face
+        v, f = v[used], inv.reshape(f.shape)
+        if channels is not None:
+            channels = np.asarray(channels, dtype=float)
+            channels = channels.reshape(channels.shape[0], -1)[used]
         B = orthonormal_basis(axis)
         r = np.linalg.norm(v, axis=1)
         if np.any(r <= 0):
