@@ -179,10 +179,10 @@ def import_liner(
 ) -> Liner:
     """Import a liner bearing surface (STL/PLY/OBJ path or trimesh.Trimesh, in mm unless units_to_m says).
 
-    The surface must be an open cap: one boundary loop (the rim opening), consistent winding, a sphere within
-    sphere_tolerance * R_c (rms) -- its least-squares sphere defines the liner centre and R_c, and the spring
-    points are the face centroids projected onto it. Faces whose inward normal makes more than
-    arccos(min_facing) with the direction to the centre (chamfer, rim flats) carry no springs. Thickness: by
+    The surface must be an open cap: one boundary loop (the rim opening), consistent winding, mostly spherical:
+    the least-squares sphere of the faces whose vertices lie within sphere_tolerance * R_c of it defines the
+    liner centre and R_c, and the spring points are those faces' centroids projected onto it. Faces off the
+    sphere (chamfer, rim flats) carry no springs; faces next to them or to the opening form the rim mask. Thickness: by
     ray from each spring point outward (along -normal) to back_surface (path or mesh), else the uniform
     thickness_mm. The mesh is used in its own frame: put the centre at the origin and the pole on +z to use
     the liner-frame conventions (cop_angle is measured from the fitted cap's mean axis).
@@ -197,16 +197,19 @@ def import_liner(
     if len(loops) > 1:
         sizes = sorted((len(lp) for lp in loops), reverse=True)
         raise MeshError(f"{src}: {len(loops) - 1} hole(s) besides the rim opening (boundary loops of {sizes} vertices)")
-    centre, rc, rms = fit_sphere(v)
-    if rms > sphere_tolerance * rc:
-        raise MeshError(f"{src}: bearing surface is not spherical (rms deviation {rms:.3g} m from R_c = {rc:.6g} m)")
+    centre, rc, on_sphere = _robust_sphere(v, f, sphere_tolerance)
+    if on_sphere.mean() < 0.5:
+        raise MeshError(
+            f"{src}: bearing surface is not spherical (only {on_sphere.mean():.0%} of faces lie within "
+            f"{sphere_tolerance:g} R_c of the best-fit sphere, R_c = {rc:.6g} m)"
+        )
     cosine = facing_cosine(v, f, centre)
-    if np.median(cosine) < 0:  # consistently wound but facing outward: flip every face
+    if np.median(cosine[on_sphere]) < 0:  # consistently wound but facing outward: flip every face
         f = f[:, [0, 2, 1]]
-        cosine = facing_cosine(v, f, centre)
-    bearing = cosine >= min_facing
-    if bearing.mean() < 0.8:
-        raise MeshError(f"{src}: only {bearing.mean():.0%} of faces face the sphere centre (normals inconsistent?)")
+        cosine = -cosine
+    bearing = on_sphere & (cosine >= min_facing)
+    if bearing.sum() < 0.9 * on_sphere.sum():
+        raise MeshError(f"{src}: {int(on_sphere.sum() - bearing.sum())} spherical faces do not face the centre")
     head_r = head_diameter_mm * 5e-4
     if not (np.isfinite(head_r) and 0 < head_r <= rc):
         raise GeometryError(f"{src}: head diameter {head_diameter_mm} mm exceeds the bearing diameter {2e3 * rc:.5g}")
@@ -214,7 +217,7 @@ def import_liner(
     points, normals = project_to_sphere(v[fb].mean(axis=1), centre, rc)
     if back_surface is not None:
         back, _ = _load(back_surface, units_to_m, "back surface")
-        thickness = thickness_by_ray(points, -normals, back)
+        thickness = thickness_by_ray(points, -normals, np.asarray(back.vertices), np.asarray(back.faces), centre)
     elif thickness_mm is not None:
         thickness = np.full(len(fb), float(thickness_mm) * 1e-3)
     else:
@@ -236,6 +239,19 @@ def import_liner(
         radius=rc,
     )
     return Liner(bed, head_r, v, f, bearing, None, src)
+
+
+def _robust_sphere(v: np.ndarray, f: np.ndarray, tol: float) -> tuple[np.ndarray, float, np.ndarray]:
+    """Sphere fit that ignores non-spherical faces (chamfer, rim flats): (centre, radius, faces-on-sphere mask)."""
+    centre, radius, _ = fit_sphere(v)
+    on = np.ones(len(f), dtype=bool)
+    for t in (0.05, 0.01, tol, tol):
+        near = np.abs(np.linalg.norm(v - centre, axis=1) - radius) <= t * radius
+        on = near[f].all(axis=1)
+        if on.sum() < 4:
+            break
+        centre, radius, _ = fit_sphere(v[np.unique(f[on])])
+    return centre, radius, on
 
 
 def liner_contact_history(

@@ -128,17 +128,50 @@ def facing_cosine(vertices: np.ndarray, faces: np.ndarray, centre: np.ndarray) -
     return np.einsum("ij,ij->i", n, r / np.linalg.norm(r, axis=1, keepdims=True))
 
 
-def thickness_by_ray(origins: np.ndarray, directions: np.ndarray, back: trimesh.Trimesh) -> np.ndarray:
-    """Distance [m] (m,) from each origin along its unit direction to the first hit on the back surface mesh.
+def _moller_trumbore(o, d, a, b, c):
+    """Ray parameters t of rays (o, d) against triangles (a, b, c), row-paired; inf where they miss."""
+    e1, e2 = b - a, c - a
+    pv = np.cross(d, e2)
+    det = np.einsum("ij,ij->i", e1, pv)
+    ok = np.abs(det) > 1e-300
+    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+    tv = o - a
+    u = np.einsum("ij,ij->i", tv, pv) * inv
+    qv = np.cross(tv, e1)
+    v = np.einsum("ij,ij->i", d, qv) * inv
+    t = np.einsum("ij,ij->i", e2, qv) * inv
+    eps = 1e-12
+    hit = ok & (u >= -eps) & (v >= -eps) & (u + v <= 1 + eps) & (t > 1e-9)
+    return np.where(hit, t, np.inf)
 
-    A one-off precomputation (trimesh's ray engine); raises MeshError naming the first ray that misses.
+
+def thickness_by_ray(
+    origins: np.ndarray, directions: np.ndarray, back_vertices: np.ndarray, back_faces: np.ndarray, centre: np.ndarray
+) -> np.ndarray:
+    """Distance [m] (m,) from each origin along its unit direction to the first hit on the back surface.
+
+    Exact ray-triangle tests (Moller-Trumbore); candidates are the back triangles whose direction from centre is
+    nearest the ray's (rays are near-radial for a liner), with a brute-force pass for rays not resolved that
+    way. A one-off precomputation; raises MeshError naming the first ray that misses the back surface.
     """
-    locs, ray_idx, _ = back.ray.intersects_location(origins, directions, multiple_hits=True)
-    dist = np.full(len(origins), np.inf)
-    if len(ray_idx):
-        t = np.einsum("ij,ij->i", locs - origins[ray_idx], directions[ray_idx])
-        ok = t > 1e-9
-        np.minimum.at(dist, ray_idx[ok], t[ok])
+    from scipy.spatial import cKDTree
+
+    tri = back_vertices[back_faces]
+    cen = tri.mean(axis=1) - centre
+    tree = cKDTree(cen / np.linalg.norm(cen, axis=1, keepdims=True))
+    k = min(24, len(back_faces))
+    _, cand = tree.query(directions, k=k)
+    cand = cand.reshape(len(origins), k)
+    m = len(origins)
+    t = _moller_trumbore(
+        np.repeat(origins, k, 0), np.repeat(directions, k, 0), *(tri[cand.ravel(), i] for i in range(3))
+    ).reshape(m, k)
+    dist = t.min(axis=1)
+    for i in np.flatnonzero(~np.isfinite(dist)):  # rare: brute force over every back triangle
+        n = len(back_faces)
+        dist[i] = _moller_trumbore(
+            np.broadcast_to(origins[i], (n, 3)), np.broadcast_to(directions[i], (n, 3)), tri[:, 0], tri[:, 1], tri[:, 2]
+        ).min()
     miss = ~np.isfinite(dist)
     if np.any(miss):
         i = int(np.argmax(miss))
