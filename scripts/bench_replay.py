@@ -4,7 +4,7 @@
 a 22 752-face hemispherical liner with a moving cosine-cap pressure field; the standard scalar series.
 Prints the time of scene extraction (MuJoCo), of ``record_replay`` and the .rrd size, for both colourings.
 
-    python scripts/bench_replay.py [--frames 201] [--out /tmp/bench_replay]
+    python scripts/bench_replay.py [--frames 201] [--repeat 3] [--out /tmp/bench_replay]
 """
 
 from __future__ import annotations
@@ -63,6 +63,7 @@ def synthetic_pressure_pa(vertices, faces, n: int, peak_pa: float = 12e6) -> np.
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=201)
+    parser.add_argument("--repeat", type=int, default=3, help="timed calls after the first one")
     parser.add_argument("--out", type=Path, default=None, help="folder for the .rrd files (default: a temp dir)")
     args = parser.parse_args(argv)
     n = args.frames
@@ -89,14 +90,18 @@ def main(argv: list[str] | None = None) -> int:
                "contact_area_pct": area, "residual/force_rel": np.full(n, 1e-9)}
     scalars.update({f"reserves/coord{i}": np.zeros(n) for i in range(20)})
     out_dir = args.out or Path(tempfile.mkdtemp(prefix="bench_replay_"))
+    kwargs = dict(time=time_s, cycle_percent=cycle, bodies=bodies, muscles=muscles, hip_force_bw=hip_bw,
+                  hip_force_origin=head, contact_mesh=(vertices, faces), face_pressure_pa=pressure, scalars=scalars,
+                  summary_markdown="# Benchmark replay")
     for coloring in ("face", "vertex"):
         path = out_dir / f"replay_{coloring}.rrd"
-        t0 = time.perf_counter()
-        record_replay(path, time=time_s, cycle_percent=cycle, bodies=bodies, muscles=muscles, hip_force_bw=hip_bw,
-                      hip_force_origin=head, contact_mesh=(vertices, faces), face_pressure_pa=pressure,
-                      pressure_coloring=coloring, scalars=scalars, summary_markdown="# Benchmark replay")
-        dt = time.perf_counter() - t0
-        print(f"record_replay[{coloring}]: {dt:.3f} s, {path.stat().st_size / 1e6:.2f} MB "
+        times = []
+        for _ in range(1 + args.repeat):  # the first call also pays the lazy imports (rerun.blueprint, matplotlib)
+            t0 = time.perf_counter()
+            record_replay(path, pressure_coloring=coloring, **kwargs)
+            times.append(time.perf_counter() - t0)
+        print(f"record_replay[{coloring}]: first call {times[0]:.3f} s, then median {np.median(times[1:]):.3f} s "
+              f"(min {min(times[1:]):.3f} s over {args.repeat}); {path.stat().st_size / 1e6:.2f} MB "
               f"({n} frames, liner {len(faces)} faces) -> {path}")
     return 0
 

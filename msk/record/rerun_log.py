@@ -32,6 +32,7 @@ appears in the "All series" view.
 from __future__ import annotations
 
 import os
+import uuid
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -39,6 +40,7 @@ import numpy as np
 import pyarrow as pa
 import rerun as rr
 
+from ..errors import MskError
 from ..io.atomic import atomic_path
 from .colormap import PressureScale, activation_colors
 from .scene import BodyPoses, MusclePaths
@@ -293,20 +295,31 @@ def _transform(t: np.ndarray) -> rr.Transform3D:
     return rr.Transform3D(translation=t[:3, 3], mat3x3=t[:3, :3])
 
 
-def _log_scalars(rec, idx, n: int, scalars: Mapping[str, np.ndarray], names: Mapping[str, Sequence[str]]) -> None:
+def _check_scalars(n: int, scalars: Mapping[str, np.ndarray], names: Mapping[str, Sequence[str]]) -> list:
+    """[(entity path, (n, k) values, series names)] after checking shapes and names."""
+    out = []
     for key, values in scalars.items():
         v = np.asarray(values, dtype=np.float64)
         if v.ndim == 1:
             v = v[:, None]
         if v.ndim != 2 or v.shape[0] != n:
             raise ValueError(f"scalars[{key!r}]: expected shape ({n},) or ({n}, k), got {np.shape(values)}")
-        path = f"{ENTITY_PLOTS}/" + "/".join(_escape(p) for p in key.strip("/").split("/"))
+        parts = [p for p in key.strip("/").split("/") if p]
+        if not parts:
+            raise ValueError(f"scalars: empty key {key!r}")
+        path = f"{ENTITY_PLOTS}/" + "/".join(_escape(p) for p in parts)
+        series = list(names.get(key, [parts[-1]] if v.shape[1] == 1 else []))
+        if series and len(series) != v.shape[1]:
+            raise ValueError(f"scalar_names[{key!r}]: {len(series)} names for {v.shape[1]} columns")
+        out.append((path, v, series))
+    return out
+
+
+def _log_scalars(rec, idx, series: list) -> None:
+    for path, v, names in series:
         rec.send_columns(path, indexes=idx, columns=rr.Scalars.columns(scalars=v), strict=True)
-        series = list(names.get(key, [key.rsplit("/", 1)[-1]] if v.shape[1] == 1 else []))
-        if series:
-            if len(series) != v.shape[1]:
-                raise ValueError(f"scalar_names[{key!r}]: {len(series)} names for {v.shape[1]} columns")
-            rec.log(path, rr.SeriesLines(names=series), static=True, strict=True)
+        if names:
+            rec.log(path, rr.SeriesLines(names=names), static=True, strict=True)
 
 
 def _grpc_url(address: str) -> str:
@@ -376,29 +389,35 @@ def record_replay(
         raise ValueError("contact_mesh and face_pressure_pa go together (give both or neither)")
     if path is None and not spawn and connect is None:
         raise ValueError("nothing to record to: give a path, spawn=True or connect=URL")
+    f = o = None
+    if hip_force_bw is not None:
+        f = _check_frames("hip_force_bw", hip_force_bw, n, (3,))
+        o = _check_frames("hip_force_origin", hip_force_origin, n, (3,))
+    contact = None
+    if contact_mesh is not None:
+        vertices = np.asarray(contact_mesh[0], dtype=np.float64)
+        faces = np.asarray(contact_mesh[1], dtype=np.int64)
+        if vertices.ndim != 2 or vertices.shape[1] != 3 or faces.ndim != 2 or faces.shape[1] != 3:
+            raise ValueError(f"contact_mesh: expected (v, 3) vertices and (f, 3) faces, got "
+                             f"{vertices.shape} and {faces.shape}")
+        if faces.size and (faces.min() < 0 or faces.max() >= len(vertices)):
+            raise ValueError(f"contact_mesh: face indices must lie in [0, {len(vertices)})")
+        p = _check_frames("face_pressure_pa", face_pressure_pa, n, (len(faces),))
+        if not np.all(np.isfinite(p)):
+            raise ValueError(f"face_pressure_pa: non-finite value at {tuple(np.argwhere(~np.isfinite(p))[0])}")
+        wfc = np.eye(4) if world_from_contact is None else np.asarray(world_from_contact, dtype=np.float64)
+        if wfc.shape not in ((4, 4), (n, 4, 4)):
+            raise ValueError(f"world_from_contact: expected (4, 4) or ({n}, 4, 4), got {wfc.shape}")
+        if pressure_coloring not in ("face", "vertex"):
+            raise ValueError(f"pressure_coloring must be 'face' or 'vertex', got {pressure_coloring!r}")
+        contact = (vertices, faces, p, wfc, pressure_scale or PressureScale.covering(p))
+    series = _check_scalars(n, scalars or {}, scalar_names or {})
     if blueprint is None:
         from .blueprint import replay_blueprint
 
         blueprint = replay_blueprint()
 
-    rec = rr.RecordingStream(application_id, recording_id=recording_id)
-    sinks: list = []
-    if spawn:
-        rr.spawn(connect=False)
-        sinks.append(rr.GrpcSink())
-    if connect is not None:
-        sinks.append(rr.GrpcSink(_grpc_url(connect)))
-
-    def _record(file_path: Path | None) -> None:
-        all_sinks = sinks + ([rr.FileSink(file_path)] if file_path is not None else [])
-        rec.set_sinks(*all_sinks)
-        try:
-            _log_all()
-        finally:  # close the sinks even on error, so nothing writes to the (deleted) temporary file later
-            rec.flush()
-            rec.disconnect()
-
-    def _log_all() -> None:
+    def log_all(rec: rr.RecordingStream) -> None:
         rec.send_blueprint(blueprint, make_active=True, make_default=True)
         idx = [
             rr.TimeColumn("frame", sequence=np.arange(n)),
@@ -410,31 +429,40 @@ def record_replay(
             _log_bodies(rec, idx, bodies)
         if muscles is not None:
             _log_muscles(rec, idx, muscles)
-        if hip_force_bw is not None:
-            f = _check_frames("hip_force_bw", hip_force_bw, n, (3,))
-            o = _check_frames("hip_force_origin", hip_force_origin, n, (3,))
+        if f is not None:
             _log_hip_force(rec, idx, f, o, arrow_m_per_bw)
         text = summary_markdown
-        if contact_mesh is not None:
-            vertices = np.asarray(contact_mesh[0], dtype=np.float64)
-            faces = np.asarray(contact_mesh[1], dtype=np.int64)
-            if vertices.ndim != 2 or vertices.shape[1] != 3 or faces.ndim != 2 or faces.shape[1] != 3:
-                raise ValueError(f"contact_mesh: expected (v, 3) vertices and (f, 3) faces, got "
-                                 f"{vertices.shape} and {faces.shape}")
-            p = _check_frames("face_pressure_pa", face_pressure_pa, n, (len(faces),))
-            scale = pressure_scale or PressureScale.covering(p)
-            wfc = np.eye(4) if world_from_contact is None else np.asarray(world_from_contact, dtype=np.float64)
-            if wfc.shape not in ((4, 4), (n, 4, 4)):
-                raise ValueError(f"world_from_contact: expected (4, 4) or ({n}, 4, 4), got {wfc.shape}")
+        if contact is not None:
+            vertices, faces, p, wfc, scale = contact
             _log_contact(rec, idx, vertices, faces, p, wfc, scale, pressure_coloring)
             text = (text + "\n\n" if text else "") + scale.legend_markdown()
-        _log_scalars(rec, idx, n, scalars or {}, scalar_names or {})
+        _log_scalars(rec, idx, series)
         rec.log(ENTITY_SUMMARY, rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True, strict=True)
 
-    if path is None:
-        _record(None)
-        return None
-    with atomic_path(path) as tmp:
-        _record(tmp)
-    return Path(path)
+    rid = recording_id or uuid.uuid4().hex
 
+    def stream(sinks: list) -> None:
+        rec = rr.RecordingStream(application_id, recording_id=rid)
+        rec.set_sinks(*sinks)
+        try:
+            log_all(rec)
+        finally:  # close the sinks even on error, so nothing writes to a (deleted) temporary file later
+            rec.flush()
+            rec.disconnect()
+
+    if path is not None:
+        with atomic_path(path) as tmp:
+            stream([rr.FileSink(tmp)])
+    viewers = []
+    if spawn:
+        rr.spawn(connect=False)
+        viewers.append(rr.GrpcSink())
+    if connect is not None:
+        viewers.append(rr.GrpcSink(_grpc_url(connect)))
+    if viewers:  # a second pass, so a viewer that cannot be reached never costs the saved file
+        try:
+            stream(viewers)
+        except RuntimeError as exc:
+            saved = f"the replay was saved to {path}" if path is not None else "nothing was saved"
+            raise MskError(f"streaming to the rerun viewer failed ({exc}); {saved}") from exc
+    return None if path is None else Path(path)

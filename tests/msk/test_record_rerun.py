@@ -158,12 +158,16 @@ def test_vertex_colouring_of_uniform_pressure(tmp_path):
     assert np.all(colors == PressureScale(8.0).colors(np.array([4e6]))[0])
 
 
-def test_failure_mid_write_leaves_no_file(tmp_path, synthetic):
-    """A bad series discovered after the file sink is open: the error propagates, no target, no temporary."""
-    bad = dict(synthetic, scalars={"pressure_mpa/peak": np.zeros(N + 1)})
-    target = tmp_path / "run.rrd"
-    with pytest.raises(ValueError, match=r"pressure_mpa/peak"):
-        record_replay(target, **bad)
+def test_failure_mid_write_leaves_no_file(tmp_path, synthetic, monkeypatch):
+    """An exception after the file sink has received the bodies, muscles and contact: no target, no temporary."""
+    import msk.record.rerun_log as rerun_log
+
+    def fail(*args, **kwargs):
+        raise RuntimeError("interrupted mid-write")
+
+    monkeypatch.setattr(rerun_log, "_log_scalars", fail)
+    with pytest.raises(RuntimeError, match="interrupted mid-write"):
+        record_replay(tmp_path / "run.rrd", **synthetic)
     assert list(tmp_path.iterdir()) == []
 
 
@@ -175,6 +179,8 @@ def test_refuses_mismatched_inputs(tmp_path, synthetic):
         record_replay(tmp_path / "b.rrd", **dict(synthetic, face_pressure_pa=synthetic["face_pressure_pa"][:, :3]))
     with pytest.raises(ValueError, match="nothing to record"):
         record_replay(None, time=[0.0])
+    with pytest.raises(ValueError, match=r"scalars\['pressure_mpa/peak'\]: expected shape"):
+        record_replay(tmp_path / "c.rrd", **dict(synthetic, scalars={"pressure_mpa/peak": np.zeros(N + 1)}))
     assert list(tmp_path.iterdir()) == []
 
 
