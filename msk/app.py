@@ -18,7 +18,7 @@ from .errors import MotionFormatError, OutputExistsError
 GRAVITY = 9.81  # [m/s^2], as in MyoLeg (opt.gravity)
 
 __all__ = ["prepare_output_dir", "TqdmProgress", "read_force_history", "liner_summary", "write_contact_outputs",
-           "run_simulate", "run_liner", "run_hipstress"]
+           "load_motion", "hip_table", "msk_summary", "write_replay", "run_simulate", "run_liner", "run_hipstress"]
 
 
 def prepare_output_dir(path: Path, *, overwrite: bool) -> Path:
@@ -214,5 +214,227 @@ def run_hipstress(args, *, stream: TextIO = sys.stdout) -> dict:
     return {"hipstress_peak_pressure_mpa": case.peak * 1e-6, "hipstress_pole_deg": float(np.degrees(case.pole))}
 
 
+def load_motion(args, model):
+    """The motion named on the command line: a built-in one (on ``model``) or the user's OpenSim files."""
+    if args.kinematics is not None:
+        from .io.convert import load_opensim_motion
+
+        in_degrees = {"auto": None, "yes": True, "no": False}[args.in_degrees]
+        return load_opensim_motion(args.kinematics, args.grf, args.external_loads, in_degrees=in_degrees,
+                                   time_range=None if args.time_range is None else tuple(args.time_range))
+    from .motions import builtin_motion
+
+    return builtin_motion(args.motion, side=args.side, n_frames=args.frames, model=model)
+
+
+def hip_table(result) -> tuple[list[str], np.ndarray]:
+    """Per-frame hip and knee loads: OpenSim-style column names, SI units (N), force on the femoral head."""
+    cols: dict[str, np.ndarray] = {}
+    for side in ("r", "l"):
+        hip = getattr(result.reactions, f"hip_{side}")
+        if hip is None:
+            continue
+        for frame, arr in (("in_pelvis", hip.force_pelvis), ("in_femur", hip.force_femur),
+                           ("in_bergmann", hip.force_bergmann)):
+            for j, axis in enumerate("xyz"):
+                cols[f"hip_{side}_on_femur_{frame}_f{axis}"] = arr[:, j]
+        for j, axis in enumerate("xyz"):
+            cols[f"hip_{side}_contact_point_in_femur_p{axis}"] = hip.contact_point_femur[:, j]
+        cols[f"hip_{side}_force_magnitude"] = hip.magnitude
+    for side in ("r", "l"):
+        knee = getattr(result.reactions, f"knee_{side}")
+        if knee is None:
+            continue
+        for j, axis in enumerate("xyz"):
+            cols[f"knee_{side}_on_tibia_in_tibia_f{axis}"] = knee.force_tibia[:, j]
+        cols[f"knee_{side}_compressive"] = knee.compressive
+        cols[f"knee_{side}_shear_anterior"] = knee.shear_anterior
+        cols[f"knee_{side}_shear_lateral"] = knee.shear_lateral
+    for j, axis in enumerate("xyz"):
+        cols[f"pelvis_residual_f{axis}"] = result.residual_force[:, j]
+    for j, axis in enumerate("xyz"):
+        cols[f"pelvis_residual_m{axis}"] = result.residual_moment[:, j]
+    cols["max_abs_reserve"] = np.max(np.abs(result.reserves), axis=1)
+    return list(cols), np.column_stack(list(cols.values()))
+
+
+def msk_summary(result, wall_seconds: float) -> dict:
+    """The musculoskeletal keys of summary.json (%BW, s, N, N m)."""
+    hip, knee = result.hip, result.knee
+    hip_bw = hip.magnitude_bw
+    k = int(np.nanargmax(hip_bw))
+    berg = 100.0 * hip.force_bergmann[k] / result.body_weight
+    n = int(result.time.size)
+    return {
+        "motion": result.motion_name,
+        "side": result.side,
+        "criterion": result.criterion,
+        "body_weight_n": float(result.body_weight),
+        "n_frames": n,
+        "duration_s": float(result.time[-1] - result.time[0]),
+        "hip_contact_peak_bw": float(hip_bw[k]),
+        "hip_contact_peak_time_s": float(result.time[k]),
+        "hip_contact_peak_bergmann_bw": [float(v) for v in berg],
+        "knee_contact_peak_bw": float(np.nanmax(knee.magnitude_bw)),
+        "knee_contact_peak_time_s": float(result.time[int(np.nanargmax(knee.magnitude_bw))]),
+        "max_reserve_nm": float(np.nanmax(np.abs(result.reserves))),
+        "max_pelvis_residual_n": float(np.max(np.linalg.norm(result.residual_force, axis=1))),
+        "max_pelvis_residual_nm": float(np.max(np.linalg.norm(result.residual_moment, axis=1))),
+        "so_failed_frames": [int(i) for i in result.failed_frames],
+        "so_seconds_per_frame": float(result.timings.static_optimization / max(n, 1)),
+        "msk_seconds": float(result.timings.total),
+        "wall_seconds": float(wall_seconds),
+    }
+
+
+def _print_msk(stream: TextIO, s: dict) -> None:
+    b = s["hip_contact_peak_bergmann_bw"]
+    _print_rows(stream, f"Musculoskeletal loads: {s['motion']}, {s['side']} side, {s['n_frames']} frames "
+                        f"(body weight {s['body_weight_n']:.0f} N)", [
+        ("hip contact peak", f"{s['hip_contact_peak_bw']:.0f} %BW at t = {s['hip_contact_peak_time_s']:.3f} s "
+                             f"(Bergmann x {b[0]:+.0f}, y {b[1]:+.0f}, z {b[2]:+.0f} %BW)"),
+        ("knee contact peak", f"{s['knee_contact_peak_bw']:.0f} %BW at t = {s['knee_contact_peak_time_s']:.3f} s"),
+        ("max reserve torque", f"{s['max_reserve_nm']:.3g} N m"),
+        ("max pelvis residual", f"{s['max_pelvis_residual_n']:.3g} N, {s['max_pelvis_residual_nm']:.3g} N m"),
+        ("failed SO frames", f"{s['so_failed_frames'] or 'none'}"),
+        ("static optimisation", f"{s['so_seconds_per_frame'] * 1e3:.2f} ms/frame"),
+    ])
+
+
 def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
-    raise NotImplementedError("msk simulate is being wired to the pipeline")
+    """``msk simulate``: the main job. Writes hip_contact.{sto,csv,png}, contact tables, summary.json, replay.rrd."""
+    from .model import ImplantConfig, build_model
+    from .pipeline import simulate
+    from .record.plots import plot_hip_force
+    from .record.tables import write_csv, write_sto, write_summary_json
+
+    t_start = time_module.perf_counter()
+    out = prepare_output_dir(args.out, overwrite=args.overwrite)
+    scale = None
+    if args.mass is not None:
+        from .scaling import SubjectScale
+
+        scale = SubjectScale(mass_kg=args.mass, height_m=args.height)
+    implant = ImplantConfig(head_radius=args.head_diameter_mm * 5e-4, cup_inclination_deg=args.cup_inclination_deg,
+                            cup_anteversion_deg=args.cup_anteversion_deg)
+    model = build_model(scale=scale, implant=implant)
+    motion = load_motion(args, model)
+    quiet = getattr(args, "quiet", False)
+    progress = TqdmProgress("static optimisation", enabled=not quiet)
+    criterion = args.criterion.replace("-", "_")
+    result = simulate(motion, model=model, side=args.side, criterion=criterion, progress=progress)
+    progress.close()
+    summary = msk_summary(result, 0.0)
+    summary["source"] = motion.source or motion.name
+    time = result.time
+    cycle = result.cycle_percent if result.cycle_percent is not None else _cycle_percent(time)
+
+    names, values = hip_table(result)
+    write_sto(out / "hip_contact.sto", time, names, values, name="hip_contact")
+    write_csv(out / "hip_contact.csv", time, names, values)
+    hip = result.hip
+    plot_hip_force(out / "hip_contact.png", cycle, 100.0 * hip.force_bergmann / result.body_weight,
+                   frame_label="femur, Bergmann/OrthoLoad", title=f"Hip contact force on the femoral head "
+                   f"({motion.name}, {args.side})")
+
+    series, contact = None, None
+    if args.liner and args.hip == "tha":
+        from contact.liner import build_liner, liner_contact_history
+
+        geometry = _liner_geometry(args)
+        liner = build_liner(geometry)
+        bar = TqdmProgress("liner contact", enabled=not quiet)
+        t0 = time_module.perf_counter()
+        series = liner_contact_history(hip.force_pelvis, liner=liner, cup_inclination_deg=args.cup_inclination_deg,
+                                       cup_anteversion_deg=args.cup_anteversion_deg, side=args.side, progress=bar)
+        bar.close()
+        summary.update(liner_summary(series, time, time_module.perf_counter() - t0))
+        summary["liner"] = _liner_dict(geometry, args)
+        write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
+        contact = ("liner", liner)
+    elif args.liner and args.hip == "natural":
+        series, contact = _natural_hip(args, result, summary, out, time)
+
+    if args.replay or args.spawn or args.connect:
+        t0 = time_module.perf_counter()
+        rrd = out / "replay.rrd" if args.replay else None
+        write_replay(rrd, model, result, series, contact, summary, spawn=args.spawn, connect=args.connect)
+        summary["replay_seconds"] = time_module.perf_counter() - t0
+    summary["wall_seconds"] = time_module.perf_counter() - t_start
+    write_summary_json(out / "summary.json", summary)
+    _print_msk(stream, summary)
+    if "liner_peak_pressure_mpa" in summary:
+        _print_liner(stream, summary)
+    if "cartilage_peak_pressure_mpa" in summary:
+        _print_cartilage(stream, summary)
+    stream.write(f"\nwrote results to {out}/ in {summary['wall_seconds']:.1f} s\n")
+    return summary
+
+
+def _natural_hip(args, result, summary, out, time):
+    from contact.cartilage import cartilage_contact_history
+    from contact.hipstress import hipstress_history
+
+    bar = TqdmProgress("cartilage contact", enabled=not getattr(args, "quiet", False))
+    t0 = time_module.perf_counter()
+    hip = result.hip
+    series, natural = cartilage_contact_history(hip.force_pelvis, side=args.side, progress=bar, return_hip=True)
+    bar.close()
+    seconds = time_module.perf_counter() - t0
+    k = int(np.argmax(series.peak_pressure))
+    analytic = hipstress_history(hip.force_pelvis, side=args.side, body_weight_n=result.body_weight)
+    summary.update({
+        "cartilage_peak_pressure_mpa": float(series.peak_pressure[k] * 1e-6),
+        "cartilage_peak_time_s": float(time[k]),
+        "cartilage_mean_pressure_mpa_at_peak": float(series.mean_pressure[k] * 1e-6),
+        "cartilage_contact_area_ratio_pct_at_peak": float(series.contact_fraction[k] * 100.0),
+        "cartilage_seconds_per_frame": float(seconds / max(series.n_frames, 1)),
+        "hipstress_peak_pressure_mpa": float(np.nanmax(analytic.peak) * 1e-6),
+    })
+    write_contact_outputs(out, "cartilage_contact", time, series, title="Cartilage contact (natural hip)")
+    return series, ("cartilage", natural)
+
+
+def _print_cartilage(stream: TextIO, s: dict) -> None:
+    _print_rows(stream, "Natural hip: cartilage DEA and analytic hip stress", [
+        ("cartilage peak pressure", f"{s['cartilage_peak_pressure_mpa']:.2f} MPa at t = "
+                                    f"{s['cartilage_peak_time_s']:.3f} s"),
+        ("mean pressure at peak", f"{s['cartilage_mean_pressure_mpa_at_peak']:.2f} MPa"),
+        ("contact area ratio at peak", f"{s['cartilage_contact_area_ratio_pct_at_peak']:.1f} %"),
+        ("analytic (Iglic) peak", f"{s['hipstress_peak_pressure_mpa']:.2f} MPa"),
+        ("time per frame", f"{s['cartilage_seconds_per_frame'] * 1e3:.2f} ms"),
+    ])
+
+
+def write_replay(path, model, result, series, contact, summary, *, spawn=False, connect=None):
+    """Record the replay (bones, muscles, hip force arrow, coloured bearing surface, plots, summary panel)."""
+    from .record import contact_inputs, hip_force_inputs, record_replay, reserve_scalars, world_from_contact_on_pelvis
+    from .record.mujoco_scene import extract_scene
+
+    bodies, muscles = extract_scene(model.model, result.states.qpos, result.muscle_solution.activations)
+    kw = dict(hip_force_inputs(result.hip, bodies))
+    scalars = {
+        "hip_force_bw/bergmann": 100.0 * result.hip.force_bergmann / result.body_weight,
+        "hip_force_bw/magnitude": result.hip.magnitude_bw,
+        "knee_force_bw/magnitude": result.knee.magnitude_bw,
+        "residual/pelvis_force_n": np.linalg.norm(result.residual_force, axis=1),
+        **reserve_scalars(result.muscle_solution),
+    }
+    names = {"hip_force_bw/bergmann": ("Fx lateral", "Fy anterior", "Fz superior")}
+    if series is not None and contact is not None:
+        kind, surface = contact
+        ci = contact_inputs(series, surface.vertices, surface.faces, getattr(surface, "bearing", None))
+        scalars.update(ci.pop("scalars"))
+        kw.update(ci)
+        rot = getattr(surface, "pelvis_from_bearing", None)
+        if rot is None:
+            from contact.placement import pelvis_from_liner
+
+            rot = pelvis_from_liner(summary.get("liner", {}).get("cup_inclination_deg", 40.0),
+                                    summary.get("liner", {}).get("cup_anteversion_deg", 15.0), result.side)
+        kw["world_from_contact"] = world_from_contact_on_pelvis(bodies, rot, centre_body=f"femur_{result.side}")
+    md = ["# hipcontact run", ""] + [f"- **{k}**: {v}" for k, v in sorted(summary.items())
+                                    if isinstance(v, int | float | str)]
+    return record_replay(path, time=result.time, cycle_percent=result.cycle_percent, bodies=bodies, muscles=muscles,
+                         scalars=scalars, scalar_names=names, summary_markdown="\n".join(md), spawn=spawn,
+                         connect=connect, **kw)

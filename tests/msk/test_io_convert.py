@@ -280,7 +280,7 @@ def test_reference_gait2392_files_are_refused_for_myoleg_but_readable(reference_
 
 @pytest.mark.reference
 def test_pelvis_and_grf_match_opensim(reference_dir, tmp_path):
-    osim = pytest.importorskip("opensim")
+    osim = pytest.importorskip("opensim", exc_type=ImportError)  # its bundled casadi clashes with ours
     osim.Logger.setLevelString("error")
     d = reference_dir / "subject01_walk"
     with pytest.warns(MotionWarning):

@@ -89,7 +89,7 @@ def test_reference_files(reference_dir, xml, ident_r):
 
 
 def test_opensim_opens_our_file(tmp_path):
-    osim = pytest.importorskip("opensim")
+    osim = pytest.importorskip("opensim", exc_type=ImportError)  # its bundled casadi clashes with ours
     p = tmp_path / "el.xml"
     write_external_loads(p, [ExternalForceSpec("r", "calcn_r", "ground", "ground", "r_force_v", "r_force_p",
                                                "r_torque_")], "grf.mot")

@@ -133,7 +133,7 @@ def test_reads_every_reference_table(reference_dir, name):
 
 
 def test_opensim_reads_our_table(tmp_path):
-    osim = pytest.importorskip("opensim")
+    osim = pytest.importorskip("opensim", exc_type=ImportError)  # its bundled casadi clashes with ours
     time = np.linspace(0.0, 1.0, 11)
     data = np.column_stack([np.sin(time), 1e3 * np.cos(time)])
     p = tmp_path / "ours.mot"
