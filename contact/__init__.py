@@ -14,6 +14,9 @@ from .laws import (
     confined_modulus,
     literal_cartilage_law,
 )
+from .liner import Liner, LinerGeometry, build_liner, import_liner, liner_contact_history
+from .literal import solve_frame_1d, solve_history_1d
+from .placement import cup_axis_in_pelvis, forces_pelvis_to_liner, pelvis_from_liner
 from .series import ContactSeries, FrameSolution, SolveStatus
 from .solver import OverlapModel, SphereGap, SpringBed, solve_frame, solve_history
 
@@ -23,3 +26,6 @@ __all__ += ["UHMWPE_E", "UHMWPE_NU", "SpringLaw", "confined_modulus", "LinearLaw
 __all__ += ["TangentStiffeningLaw", "PowerLaw", "LiteralCartilageLaw", "literal_cartilage_law"]
 __all__ += ["OverlapModel", "SpringBed", "SphereGap", "solve_frame", "solve_history"]
 __all__ += ["SolveStatus", "FrameSolution", "ContactSeries"]
+# THA liner
+__all__ += ["LinerGeometry", "Liner", "build_liner", "import_liner", "liner_contact_history"]
+__all__ += ["cup_axis_in_pelvis", "pelvis_from_liner", "forces_pelvis_to_liner", "solve_frame_1d", "solve_history_1d"]
