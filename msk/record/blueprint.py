@@ -15,7 +15,7 @@ from pathlib import Path
 import rerun.blueprint as rrb
 
 from ..io.atomic import atomic_path
-from .rerun_log import ENTITY_HIP_FORCE_PLOT, ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD
+from .rerun_log import ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD
 
 __all__ = ["replay_blueprint", "write_blueprint", "DEFAULT_BLUEPRINT_PATH", "main"]
 
@@ -25,7 +25,7 @@ DEFAULT_BLUEPRINT_PATH = Path(__file__).resolve().parents[2] / "assets" / "repla
 def replay_blueprint() -> rrb.Blueprint:
     """The blueprint sent with every replay (entity paths as documented in :mod:`msk.record.rerun_log`)."""
     plots = rrb.Tabs(
-        rrb.TimeSeriesView(name="Hip force (%BW)", origin=f"/{ENTITY_HIP_FORCE_PLOT}"),
+        rrb.TimeSeriesView(name="Hip force (%BW)", origin=f"/{ENTITY_PLOTS}/hip_force_bw"),
         rrb.TimeSeriesView(name="Pressure (MPa)", origin=f"/{ENTITY_PLOTS}/pressure_mpa"),
         rrb.TimeSeriesView(name="Contact area (%)", origin=f"/{ENTITY_PLOTS}/contact_area_pct"),
         rrb.TimeSeriesView(

@@ -1,6 +1,6 @@
 """Read a replay (.rrd) or blueprint (.rbl) back with rerun's own reader, as plain Python values per entity.
 
-For checks and tests: ``read_replay(path)["/plots/hip_force_bw"].frames["Scalars:scalars"]`` is the list of
+For checks and tests: ``read_replay(path)["/plots/hip_force_bw/world"].frames["Scalars:scalars"]`` is the list of
 per-frame values, in frame order. Duration/timestamp timelines come back as integer nanoseconds.
 """
 

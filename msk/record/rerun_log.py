@@ -15,7 +15,7 @@ Entity paths (all static geometry logged once; per frame only transforms, colour
     /world/contact/surface          Mesh3D of the liner/cartilage; vertex_colors per frame on a     static geometry,
                                     FIXED MPa scale (see colormap.PressureScale)                    colours per frame
     /world/contact/colorbar         Boxes3D legend beside the surface, labelled in MPa              static
-    /plots/hip_force_bw             Scalars [Fx, Fy, Fz, |F|] in %BW (world frame)                   per frame
+    /plots/hip_force_bw/world       Scalars [Fx, Fy, Fz, |F|] in %BW (world frame)                   per frame
     /plots/<key>                    Scalars, one entity per ``scalars`` key (e.g. "pressure_mpa/peak")
     /summary                        TextDocument (markdown)                                         static
 
@@ -24,9 +24,9 @@ Timelines: ``frame`` (sequence 0..n-1), ``time`` (duration, seconds) and ``cycle
 fractional percents such as 50.5 exactly; the viewer shows it as "50.5s" meaning 50.5 %).
 Scalars are sent in bulk with ``send_columns``; nothing is logged frame by frame in Python.
 
-Standard ``scalars`` keys the shipped blueprint (assets/replay_blueprint.rbl) arranges: ``pressure_mpa/peak``,
-``pressure_mpa/mean``, ``contact_area_pct``, ``reserves/<coordinate>``, ``residual/<name>``; any other key
-appears in the "All series" view.
+Standard ``scalars`` keys the shipped blueprint (assets/replay_blueprint.rbl) arranges: ``hip_force_bw/<frame>``
+(e.g. ``hip_force_bw/bergmann``, shown with the world components), ``pressure_mpa/peak``, ``pressure_mpa/mean``,
+``contact_area_pct``, ``reserves/<coordinate>``, ``residual/<name>``; any other key appears in "All series".
 """
 
 from __future__ import annotations
@@ -68,7 +68,7 @@ ENTITY_CONTACT = "world/contact"
 ENTITY_CONTACT_SURFACE = "world/contact/surface"
 ENTITY_COLORBAR = "world/contact/colorbar"
 ENTITY_PLOTS = "plots"
-ENTITY_HIP_FORCE_PLOT = "plots/hip_force_bw"
+ENTITY_HIP_FORCE_PLOT = "plots/hip_force_bw/world"
 ENTITY_SUMMARY = "summary"
 TIMELINES = ("frame", "time", "cycle_pct")
 
@@ -202,7 +202,8 @@ def _log_hip_force(rec, idx, hip_force_bw: np.ndarray, origin: np.ndarray, arrow
         columns=rr.Scalars.columns(scalars=np.column_stack([hip_force_bw, magnitude])),
         strict=True,
     )
-    rec.log(ENTITY_HIP_FORCE_PLOT, rr.SeriesLines(names=["Fx", "Fy", "Fz", "|F|"]), static=True, strict=True)
+    names = ["Fx world", "Fy world", "Fz world", "|F|"]
+    rec.log(ENTITY_HIP_FORCE_PLOT, rr.SeriesLines(names=names), static=True, strict=True)
 
 
 def _face_to_vertex(faces: np.ndarray, n_vertices: int, face_values: np.ndarray, areas: np.ndarray) -> np.ndarray:

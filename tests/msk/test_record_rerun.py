@@ -54,7 +54,7 @@ def replay(synthetic, tmp_path_factory):
 def test_entities_and_timelines(replay, synthetic):
     data, path = replay
     expected_temporal = ["world/bodies/pelvis", r"world/bodies/femur\ r", "world/muscles", "world/hip_force",
-                         "world/contact/surface", "plots/hip_force_bw", "plots/pressure_mpa/peak",
+                         "world/contact/surface", "plots/hip_force_bw/world", "plots/pressure_mpa/peak",
                          "plots/reserves/hip_flexion_r"]
     for entity in expected_temporal:
         frames = data["/" + entity].frames
@@ -72,10 +72,10 @@ def test_entities_and_timelines(replay, synthetic):
 def test_hip_force_and_pressure_are_the_inputs(replay, synthetic):
     data, _ = replay
     f = synthetic["hip_force_bw"]
-    plot = np.array(data["/plots/hip_force_bw"].frames["Scalars:scalars"])
+    plot = np.array(data["/plots/hip_force_bw/world"].frames["Scalars:scalars"])
     np.testing.assert_array_equal(plot[:, :3], f)  # float64 end to end: exact
     np.testing.assert_array_equal(plot[:, 3], np.linalg.norm(f, axis=1))
-    assert data["/plots/hip_force_bw"].static["SeriesLines:names"] == ["Fx", "Fy", "Fz", "|F|"]
+    assert data["/plots/hip_force_bw/world"].static["SeriesLines:names"] == ["Fx world", "Fy world", "Fz world", "|F|"]
     arrow = data["/world/hip_force"].frames
     vec = np.array(arrow["Arrows3D:vectors"])[:, 0]
     np.testing.assert_array_equal(vec, (f * 0.05 / 100).astype(np.float32))  # stored as float32
