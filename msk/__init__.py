@@ -8,8 +8,15 @@ from .errors import (
     UnknownCoordinateError,
     UnknownNameError,
 )
+from .inverse_dynamics import JointLoads, inverse_dynamics
 from .io.convert import MYOLEG_COORDINATES, MotionWarning, load_opensim_motion, write_opensim_motion
+from .joint_reaction import HipReaction, JointReactions, KneeReaction, joint_reactions, reaction_maps
+from .kinematics import States, states_from_motion
+from .model import ImplantConfig, MskModel, build_model, default_model
 from .motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
+from .muscle_problem import build_muscle_problem
+from .pipeline import SimulationResult, simulate
+from .scaling import SubjectScale
 
 __all__ = [
     "MskError",
@@ -25,4 +32,21 @@ __all__ = [
     "MYOLEG_COORDINATES",
     "load_opensim_motion",
     "write_opensim_motion",
+    "MskModel",
+    "ImplantConfig",
+    "build_model",
+    "default_model",
+    "SubjectScale",
+    "States",
+    "states_from_motion",
+    "JointLoads",
+    "inverse_dynamics",
+    "build_muscle_problem",
+    "reaction_maps",
+    "joint_reactions",
+    "HipReaction",
+    "KneeReaction",
+    "JointReactions",
+    "SimulationResult",
+    "simulate",
 ]
