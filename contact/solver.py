@@ -265,10 +265,10 @@ def _evaluate(bed, gap, law, force, x, rotation) -> _State:
     return st
 
 
-def _gap_closing(bed, gap, law, force, st: _State):
+def _gap_closing(bed, gap, law, force, st: _State, rotation):
     """No spring in contact: move along the load until (linearised) first contact plus a stiffness estimate."""
     e = force / np.linalg.norm(force)
-    d, jac = gap.overlap(st.x, None)
+    d, jac = gap.overlap(st.x, rotation)
     rate = jac @ e
     facing = rate > 1e-12
     if not np.any(facing):
@@ -318,7 +318,7 @@ def solve_frame(
             it -= 1
             break
         if st.idx.size == 0:
-            xn = _gap_closing(bed, gap, law, force, st)
+            xn = _gap_closing(bed, gap, law, force, st, rotation)
             if xn is None:
                 break
             st = _evaluate(bed, gap, law, force, xn, rotation)

@@ -184,3 +184,22 @@ def test_liner_contact_history_in_pelvis(coarse):
         liner_contact_history(np.array([[0, -1e3, 0], [np.nan, 0, 0]]), liner=coarse)
     with pytest.raises(LoadError, match="convention"):
         liner_contact_history(on_head, liner=coarse, convention="up")
+
+
+def test_faceting_trap_projection_matters():
+    """Trap 3: flat-face centroids sit ~l^2/(6R) inside the sphere (~1.4 um at 22 k faces), comparable to the
+    ~2 um overlaps of UHMWPE at 2 kN, so springs at the raw centroids misjudge the zero-clearance peak (6 % low
+    on this near-equilateral ring mesh, 25 % on the mesh CONTACT_PHYSICS.md measured; asserted > 3 %) while the
+    projected springs are within 1 % of p0 = 3F/(2 pi R^2)."""
+    from contact.mesh import face_normals
+    from contact.solver import SphereGap, SpringBed
+
+    liner = build_liner(LinerGeometry(radial_clearance_mm=0.0))
+    bed, R = liner.bed, liner.head_radius
+    tri = liner.vertices[liner.faces]
+    raw = SpringBed(tri.mean(axis=1), face_normals(liner.vertices, liner.faces), bed.areas, bed.thickness, bed.rim)
+    p0 = 3 * 2000.0 / (2 * np.pi * R**2)
+    good = solve_frame(bed, liner.gap(), LAW, [0, 0, 2000.0])
+    bad = solve_frame(raw, SphereGap(raw.points, raw.normals, R), LAW, [0, 0, 2000.0])
+    assert good.peak_pressure == pytest.approx(p0, rel=0.01)
+    assert abs(bad.peak_pressure / p0 - 1) > 0.03

@@ -77,7 +77,7 @@ def test_cosine_law_zero_clearance(zero10k):
     assert s.mean_pressure == pytest.approx(p0 / 2, rel=0.01)
     assert s.displacement[2] == pytest.approx(3 * F * 9e-3 / (2 * np.pi * R**2 * LAW.modulus), rel=0.01)
     assert np.abs(s.displacement[:2]).max() < 1e-3 * s.displacement[2]
-    assert s.contact_fraction == 1.0 and s.edge_loading is False or s.contact_fraction == 1.0
+    assert s.contact_fraction == 1.0 and s.edge_loading  # contact everywhere, rim ring included
     np.testing.assert_allclose(s.pressure, p0 * np.cos(polar(bed)), atol=0.01 * p0)
     assert s.cop_angle < 1e-3 and np.linalg.norm(s.centre_of_pressure) == pytest.approx(bed.design_radius)
 
@@ -271,3 +271,30 @@ def test_bad_inputs(clear10k):
         with pytest.raises(GeometryError):
             SpringBed(**{**good, key: bad})
     assert confined_modulus(940e6, 0.46) == LAW.modulus
+
+
+class _PlainGap:
+    """An OverlapModel with only the protocol's overlap() (no fast path), recording the rotations it gets."""
+
+    def __init__(self, gap):
+        self.gap, self.n_springs, self.seen = gap, gap.n_springs, []
+
+    def overlap(self, x, rotation=None):
+        self.seen.append(rotation)
+        return self.gap.overlap(x)
+
+
+def test_generic_overlap_model_path(clear10k):
+    """Any OverlapModel works: the protocol-only path gives the fast path's answer (1e-9) and receives the
+    per-frame rotations unchanged."""
+    from contact.solver import OverlapModel
+
+    plain = _PlainGap(clear10k.gap())
+    assert isinstance(plain, OverlapModel)
+    forces = np.array([[0.0, 0.0, F], [400.0, 100.0, 1500.0]])
+    rots = np.stack([np.eye(3), np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])])
+    a = solve_history(clear10k.bed, plain, LAW, forces, rotations=rots)
+    b = solve_history(clear10k.bed, clear10k.gap(), LAW, forces)
+    np.testing.assert_allclose(a.pressure, b.pressure, rtol=1e-9, atol=1e-9 * b.peak_pressure.max())
+    assert a.residual.max() <= 1e-10
+    assert any(r is not None and np.array_equal(r, rots[1]) for r in plain.seen)
