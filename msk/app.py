@@ -86,7 +86,10 @@ def read_force_history(path: Path, columns=None) -> tuple[np.ndarray, np.ndarray
         table = read_opensim_table(path)
         time, labels, data = table.time, table.labels, table.data
     elif suffix == ".csv":
-        table = read_csv(path)
+        try:
+            table = read_csv(path)
+        except ValueError as exc:  # the generic table reader names the line; re-raise in the package's error type
+            raise MotionFormatError(f"not a readable CSV force table ({exc})", path=str(path)) from None
         time, labels, data = table.time, table.names, table.values
     else:
         raise MotionFormatError(f"unsupported force file type {suffix!r}; expected .sto, .mot or .csv", path=str(path))

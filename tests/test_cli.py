@@ -1,0 +1,148 @@
+"""The command line end to end: outputs agree with each other and with the in-memory results; bad input gives a
+clear error and no partial files."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from msk.app import read_force_history
+from msk.cli import main
+from msk.errors import MotionFormatError
+from msk.record.readback import read_replay
+from msk.record.tables import read_csv
+
+SMALL_LINER = ["--liner-faces", "3000"]
+
+
+def _force_csv(path, n=21, nan_row=None):
+    t = np.linspace(0.0, 1.0, n)
+    mag = 750.0 * (1.0 + 1.5 * np.exp(-(((t - 0.3) / 0.1) ** 2)))
+    f = np.column_stack([-0.1 * mag, -0.95 * mag, 0.3 * mag])  # on the head, pelvis frame: down and lateral
+    if nan_row is not None:
+        f[nan_row, 1] = np.nan
+    lines = ["time,fx,fy,fz"] + [",".join(repr(float(v)) for v in (a, *row)) for a, row in zip(t, f)]
+    path.write_text("\n".join(lines) + "\n")
+    return t, f
+
+
+def test_force_history_errors_name_the_file_and_place(tmp_path):
+    p = tmp_path / "f.csv"
+    _force_csv(p, nan_row=4)
+    with pytest.raises(MotionFormatError, match=r"f\.csv.*frame 4"):
+        read_force_history(p)
+    _force_csv(p)
+    with pytest.raises(MotionFormatError, match=r"column 'fw'.*available"):
+        read_force_history(p, ("fx", "fy", "fw"))
+    q = tmp_path / "f.txt"
+    q.write_text("x")
+    with pytest.raises(MotionFormatError, match="expected .sto, .mot or .csv"):
+        read_force_history(q)
+
+
+def test_liner_command_outputs_agree_and_refuse_overwrite(tmp_path, capsys):
+    src = tmp_path / "f.csv"
+    t, f = _force_csv(src)
+    out = tmp_path / "out"
+    assert main(["liner", "--forces", str(src), "--out", str(out), "--quiet", *SMALL_LINER]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    table = read_csv(out / "liner_contact.csv")
+    peak = table.values[:, table.names.index("peak_pressure_mpa")]
+    k = int(np.argmax(peak))
+    assert summary["liner_peak_pressure_mpa"] == pytest.approx(peak[k], rel=1e-12)
+    assert summary["liner_peak_time_s"] == pytest.approx(t[k])
+    # the solved load is the force on the head reversed and rotated into the liner frame: magnitudes agree
+    solved = table.values[:, [table.names.index(c) for c in ("force_x_n", "force_y_n", "force_z_n")]]
+    np.testing.assert_allclose(np.linalg.norm(solved, axis=1), np.linalg.norm(f, axis=1), rtol=1e-12)
+    assert summary["liner_max_residual"] < 1e-8
+    # a second run into the same folder refuses, leaving the results untouched
+    before = (out / "summary.json").read_bytes()
+    assert main(["liner", "--forces", str(src), "--out", str(out), "--quiet", *SMALL_LINER]) == 2
+    assert "--overwrite" in capsys.readouterr().err
+    assert (out / "summary.json").read_bytes() == before
+    assert main(["liner", "--forces", str(src), "--out", str(out), "--quiet", "--overwrite", *SMALL_LINER]) == 0
+
+
+def test_hipstress_command_reports_and_refuses_impossible_case(capsys):
+    assert main(["hipstress", "--force", "2000", "--inclination-deg", "10", "--ce-deg", "30", "--mass", "75"]) == 0
+    assert "peak stress" in capsys.readouterr().out
+    assert main(["hipstress", "--force", "2000", "--inclination-deg", "70", "--ce-deg", "30"]) == 2
+    assert "error" in capsys.readouterr().err
+
+
+@pytest.fixture(scope="module")
+def trial_run(tmp_path_factory, reference_dir):
+    """One short run of the main job on the shared walking trial (right stance), liner and replay included."""
+    r = reference_dir / "subject01_walk"
+    out = tmp_path_factory.mktemp("run") / "out"
+    args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
+            "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
+            "--time-range", "0.6", "1.0", "--out", str(out), "--quiet", *SMALL_LINER]
+    with pytest.warns(UserWarning, match="dropped"):
+        assert main(args) == 0
+    return out
+
+
+def test_main_job_files_agree_with_each_other(trial_run):
+    out = trial_run
+    summary = json.loads((out / "summary.json").read_text())
+    for key in ("body_weight_n", "n_frames", "hip_contact_peak_bw", "hip_contact_peak_time_s", "knee_contact_peak_bw",
+                "max_reserve_nm", "max_pelvis_residual_n", "so_seconds_per_frame", "liner_peak_pressure_mpa",
+                "liner_peak_time_s", "liner_contact_area_pct_at_peak", "liner_edge_loading_frames",
+                "liner_seconds_per_frame"):
+        assert key in summary, key
+    hip = read_csv(out / "hip_contact.csv")
+    mag = hip.values[:, hip.names.index("hip_r_force_magnitude")]
+    assert hip.time.size == summary["n_frames"]
+    assert summary["hip_contact_peak_bw"] == pytest.approx(100 * mag.max() / summary["body_weight_n"], rel=1e-12)
+    # the three frames hold the same vector: equal magnitudes
+    for frame in ("in_pelvis", "in_femur", "in_bergmann"):
+        cols = [hip.names.index(f"hip_r_on_femur_{frame}_f{a}") for a in "xyz"]
+        np.testing.assert_allclose(np.linalg.norm(hip.values[:, cols], axis=1), mag, rtol=1e-10)
+    # the liner carried the hip force: liner load magnitude == hip force magnitude, frame by frame
+    liner = read_csv(out / "liner_contact.csv")
+    cols = [liner.names.index(c) for c in ("force_x_n", "force_y_n", "force_z_n")]
+    np.testing.assert_allclose(np.linalg.norm(liner.values[:, cols], axis=1), mag, rtol=1e-10)
+    assert not list(out.glob(".*part*")), "temporary files left behind"
+
+
+def test_replay_holds_the_result_arrays(trial_run):
+    out = trial_run
+    rec = read_replay(out / "replay.rrd")
+    hip = read_csv(out / "hip_contact.csv")
+    liner = read_csv(out / "liner_contact.csv")
+    n = hip.time.size
+    summary = json.loads((out / "summary.json").read_text())
+    logged = rec["/plots/hip_force_bw/magnitude"].frames
+    key = next(k for k in logged if k.startswith("Scalars:"))
+    values = np.asarray(logged[key], dtype=float).reshape(n, -1)[:, 0]
+    expect = 100 * hip.values[:, hip.names.index("hip_r_force_magnitude")] / summary["body_weight_n"]
+    np.testing.assert_allclose(values, expect, rtol=1e-6)  # rerun stores float64 scalars; csv repr round-trips
+    peak = rec["/plots/pressure_mpa/peak"].frames
+    key = next(k for k in peak if k.startswith("Scalars:"))
+    np.testing.assert_allclose(np.asarray(peak[key], dtype=float).reshape(n),
+                               liner.values[:, liner.names.index("peak_pressure_mpa")], rtol=1e-6)
+
+
+def test_interrupted_run_leaves_no_partial_files(tmp_path, monkeypatch, reference_dir):
+    import msk.record.rerun_log as rerun_log
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(rerun_log, "record_replay", interrupted)
+    import msk.record as record
+
+    monkeypatch.setattr(record, "record_replay", interrupted)
+    r = reference_dir / "subject01_walk"
+    out = tmp_path / "out"
+    args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
+            "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
+            "--time-range", "0.6", "0.7", "--out", str(out), "--quiet", *SMALL_LINER]
+    with pytest.warns(UserWarning, match="dropped"):
+        assert main(args) == 130
+    names = sorted(p.name for p in out.iterdir())
+    assert "replay.rrd" not in names and "summary.json" not in names
+    assert not [n for n in names if "part" in n], names
