@@ -41,15 +41,19 @@ def main(argv: list[str] | None = None) -> int:
         summary = json.loads((Path(tmp) / "r0" / "summary.json").read_text())
         size_mb = (Path(tmp) / "r0" / "replay.rrd").stat().st_size / 1e6
     med_w, med_n = statistics.median(with_replay), statistics.median(without)
+    replay_s = summary.get("replay_seconds", 0.0)
+    runs = ", ".join(f"{t:.2f}" for t in with_replay)
     print(f"motion {args.motion}: {summary['n_frames']} frames, liner faces {summary.get('liner', {}).get('n_faces')}")
-    print(f"cold-start wall time with replay    : median {med_w:6.2f} s  (runs {', '.join(f'{t:.2f}' for t in with_replay)})")
+    print(f"cold-start wall time with replay    : median {med_w:6.2f} s  (runs {runs})")
     print(f"cold-start wall time without replay : median {med_n:6.2f} s")
-    print(f"replay adds                         : {med_w - med_n:6.2f} s (in-process: {summary.get('replay_seconds', 0):.2f} s)")
+    print(f"replay adds                         : {med_w - med_n:6.2f} s (in-process: {replay_s:.2f} s)")
     print(f"replay size                         : {size_mb:6.2f} MB")
-    print(f"in-process stages: msk {summary['msk_seconds']:.2f} s, liner "
-          f"{summary.get('liner_seconds_per_frame', 0) * 1e3:.2f} ms/frame, SO {summary['so_seconds_per_frame'] * 1e3:.2f} ms/frame")
-    print(f"goal < 15 s: {'met' if med_w < 15 else 'NOT met'}; replay <= 1 s: "
-          f"{'met' if summary.get('replay_seconds', 0) <= 1 else 'NOT met'}; <= 20 MB: {'met' if size_mb <= 20 else 'NOT met'}")
+    liner_ms = summary.get("liner_seconds_per_frame", 0.0) * 1e3
+    print(f"in-process stages: msk {summary['msk_seconds']:.2f} s, liner {liner_ms:.2f} ms/frame, "
+          f"SO {summary['so_seconds_per_frame'] * 1e3:.2f} ms/frame")
+    verdict = {True: "met", False: "NOT met"}
+    print(f"goal < 15 s: {verdict[med_w < 15]}; replay <= 1 s: {verdict[replay_s <= 1]}; "
+          f"<= 20 MB: {verdict[size_mb <= 20]}")
     return 0
 
 
