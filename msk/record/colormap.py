@@ -72,15 +72,17 @@ class PressureScale:
         return cls(nice_ceiling(top), cmap)
 
     def level(self, pressure_pa: np.ndarray) -> np.ndarray:
-        """Quantised level 0..255 (uint8) of each pressure [Pa] on this scale."""
-        x = np.asarray(pressure_pa, dtype=np.float64) * (255.0 / (self.max_mpa * 1e6))
-        return np.clip(np.rint(x), 0, 255).astype(np.uint8)
+        """Quantised level 0..255 (uint8) of each finite pressure [Pa]: floor(p / max * 255 + 0.5), clipped."""
+        x = np.multiply(pressure_pa, 255.0 / (self.max_mpa * 1e6), dtype=np.float64)
+        np.clip(x, 0.0, 255.0, out=x)
+        x += 0.5
+        return x.astype(np.uint8)  # truncation of a non-negative number: round half up
 
     def colors(self, pressure_pa: np.ndarray) -> np.ndarray:
         """Packed uint32 colours (0xRRGGBBAA), same shape as ``pressure_pa``; p <= 0 -> ``NO_CONTACT_RGBA``."""
         p = np.asarray(pressure_pa, dtype=np.float64)
         out = _lut(self.cmap)[self.level(p)]
-        out[~(p > 0)] = pack_rgba(NO_CONTACT_RGBA)
+        out[p <= 0] = pack_rgba(NO_CONTACT_RGBA)
         return out
 
     def ticks(self, n: int = 6) -> np.ndarray:

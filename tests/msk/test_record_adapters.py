@@ -72,7 +72,7 @@ def test_liner_solve_recorded_and_read_back(tmp_path):
 
 
 def test_public_surface_and_import_direction():
-    """Every exported name resolves; importing msk.record loads neither MuJoCo nor matplotlib; no stage imports it."""
+    """Every exported name resolves; msk.record adds neither MuJoCo nor matplotlib on import; no stage imports it."""
     import importlib
     import pathlib
     import subprocess
@@ -83,9 +83,11 @@ def test_public_surface_and_import_direction():
                 "msk.record.readback"):
         m = importlib.import_module(mod)
         assert m.__all__ and all(getattr(m, name) is not None for name in m.__all__), mod
-    code = "import sys, msk.record; print('mujoco' in sys.modules, 'matplotlib' in sys.modules)"
+    code = ("import sys, msk; before = set(sys.modules); import msk.record; new = set(sys.modules) - before; "
+            "print(sorted({m.split('.')[0] for m in new} & {'mujoco', 'matplotlib'}), "
+            "'msk.record.mujoco_scene' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
-    assert out == ["False", "False"]
+    assert out == ["[]", "False"]  # recording itself adds neither MuJoCo nor matplotlib (msk may import MuJoCo)
     root = pathlib.Path(__file__).resolve().parents[2]
     allowed = {"app.py", "cli.py"}  # the application layer drives recording; stages never do
     for src in [*(root / "msk").rglob("*.py"), *(root / "contact").rglob("*.py")]:

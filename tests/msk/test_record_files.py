@@ -118,7 +118,7 @@ def test_nice_ceiling():
 
 def test_pressure_scale_levels_and_colours():
     scale = PressureScale(10.0)
-    # 255 levels over 10 MPa: level = round(p / 10 MPa * 255), clipped
+    # 255 levels over 10 MPa: level = floor(p / 10 MPa * 255 + 0.5), clipped (127.5 rounds up)
     np.testing.assert_array_equal(scale.level(np.array([0.0, 5e6, 10e6, 30e6, -1.0])), [0, 128, 255, 255, 0])
     c = scale.colors(np.array([[0.0, 1e6], [10e6, 30e6]]))
     assert c.shape == (2, 2) and c.dtype == np.uint32

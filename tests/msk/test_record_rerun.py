@@ -138,7 +138,7 @@ def test_contact_face_colours_on_fixed_scale(replay, synthetic):
 
     top = pack_rgba(np.round(np.array(matplotlib.colormaps["viridis"](1.0)) * 255).astype(np.uint8))
     assert face_colors[3, 2] == top
-    level = np.clip(np.rint(p / 10e6 * 255), 0, 255).astype(int)
+    level = np.floor(np.clip(p / 10e6 * 255, 0, 255) + 0.5).astype(int)
     lut = pack_rgba(np.round(matplotlib.colormaps["viridis"](np.linspace(0, 1, 256)) * 255).astype(np.uint8))
     np.testing.assert_array_equal(face_colors[:, 1:], lut[level[:, 1:]])
     bar = data["/world/contact/colorbar"].static
