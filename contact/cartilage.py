@@ -136,6 +136,10 @@ class CartilageGap:
         hit = self._cache.get(key)
         if hit is None:
             Q, rho, g, ch, r, u = self._query(np.zeros(3), rotation)
+            if np.any(np.isnan(ch)):
+                i = int(np.argmax(np.isnan(ch).any(axis=1)))
+                raise MeshError(f"no femoral cartilage thickness under spring {i} (head-frame direction "
+                                f"{np.round(u[i], 4).tolist()}): the femoral bone surface does not cover it")
             m = self.normals if Q is None else self.normals @ Q
             s = -np.einsum("ij,ij->i", u - g, m)
             if np.any(s <= 0.2):
@@ -279,7 +283,9 @@ def build_cartilage_from_meshes(acetabular, femoral, *, acetabular_thickness_m=N
     if femoral_bone is not None:
         bv, bf, _ = check_surface(*femoral_bone, name="femoral bone surface")
         bmap = RadialHeightMap.from_mesh(bv, bf, pole, n=map_n, name="femoral bone surface")
-        h_f = _thick_at(np.linalg.norm(fv, axis=1) - bmap.lookup(fv)[0], fu, "femoral thickness from the bone")
+        h_f = np.linalg.norm(fv, axis=1) - bmap.lookup(fv)[0]  # NaN beyond the bone map (e.g. down the neck)
+        known = np.isfinite(h_f)
+        _thick_at(h_f[known], fu[known], "femoral thickness from the bone")
     elif femoral_thickness_m is not None:
         h_f = _thick_at(femoral_thickness_m, fu, "femoral_thickness_m")
     else:

@@ -137,6 +137,7 @@ class RadialHeightMap:
         n: int = 601,
         psi_max_deg: float = 150.0,
         hole_factor: float = 3.0,
+        inward: bool = False,
         name: str = "femoral surface",
     ) -> RadialHeightMap:
         """Map of a triangulated surface given in the head frame (vertices (m,3) [m] relative to the head centre).
@@ -161,14 +162,15 @@ class RadialHeightMap:
             raise MeshError(f"{name}: a vertex sits at the head centre; the surface must surround the centre")
         X, Y, _, _, psi = _map_coords(v @ B.T)
         xy = np.column_stack([X, Y])
-        # star-shapedness: every face must be seen from the centre from the same side (outward winding)
+        # star-shapedness: every face must be seen from the centre from the same side
         tri = v[f]
         facing = np.einsum("ij,ij->i", np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), tri.mean(axis=1))
-        away = facing <= 0
+        away = facing >= 0 if inward else facing <= 0
         if np.mean(away) > 0.5:
+            want = "toward" if inward else "away from"
             raise MeshError(
-                f"{name}: {100 * np.mean(away):.0f}% of faces point toward the head centre; the surface "
-                "is inverted (its normals must point away from the centre)"
+                f"{name}: {100 * np.mean(away):.0f}% of face normals point the wrong way; the surface is inverted "
+                f"(its normals must point {want} the head centre)"
             )
         if np.any(away):
             raise MeshError(
@@ -186,7 +188,11 @@ class RadialHeightMap:
         out = np.asarray(out, dtype=float).reshape(n * n, -1)
         dirs = v / r[:, None]  # holes: node directions far (on the unit sphere) from every vertex direction
         edges = np.linalg.norm(np.diff(dirs[np.concatenate([f, f[:, :1]], axis=1)], axis=1), axis=2)
-        dist, _ = cKDTree(dirs).query(u_nodes)
+        dist, near = cKDTree(dirs).query(u_nodes)
+        # next to an open boundary (outside the interpolant's hull) continue with the nearest vertex's values, so
+        # springs at the rim keep a full bilinear stencil; far from every vertex is a hole
+        edge_fill = np.isnan(out).any(axis=1) & (dist <= hole_factor * float(np.median(edges)))
+        out[edge_fill] = vals[near[edge_fill]]
         out[dist > hole_factor * float(np.median(edges))] = np.nan
         out[psi_nodes > np.pi - 1e-9] = np.nan
         return cls(B, half, out.reshape(n, n, -1), psi_max)

@@ -145,14 +145,16 @@ class NaturalHip:
         return np.arccos(np.clip(ub[:, 2], -1.0, 1.0)), np.arctan2(ub[:, 1], ub[:, 0])
 
     def _measured_ce(self, frame) -> float:
-        phi = np.radians(np.linspace(-89.0, 150.0, 23901))
+        # march laterally in the frontal plane from the projection of the socket pole to the first exit at the rim
+        phi0 = np.arctan2(frame[2, 2], frame[2, 1])
+        phi = phi0 + np.radians(np.arange(0.0, 180.0, 0.01))
         u = np.column_stack([np.zeros_like(phi), np.cos(phi), np.sin(phi)])
         psi, lam = self._socket_coords(u, frame)
-        inside = psi <= self._rim_angle(lam)
-        if not np.any(inside):
-            return -np.inf
-        last = int(np.flatnonzero(inside)[-1])
-        return float(np.degrees(phi[last]))
+        outside = psi > self._rim_angle(lam)
+        if not np.any(outside):
+            return np.inf
+        k = int(np.argmax(outside))
+        return float(np.degrees(phi[max(k - 1, 0)]))
 
     def _solve_frame(self) -> np.ndarray:
         from scipy.optimize import brentq
