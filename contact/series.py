@@ -31,7 +31,8 @@ class FrameSolution:
     contact_area [m^2] (sum of areas with p > 0); contact_fraction = contact_area / bed.areas.sum();
     centre_of_pressure (3,) [m]: the point ON the design sphere of the bearing (centre + radius * u) where u is the
     direction of the resultant contact force the head exerts on the bearing (-sum p A n; equals +F at
-    equilibrium); cop_angle [rad] between u and the bearing's pole axis; displacement (3,) [m] head-centre
+    equilibrium), NaN without contact; for a rim-loaded frame it may lie beyond the rim (a load pointing out of
+    the opening); cop_angle [rad] between u and the bearing's pole axis; displacement (3,) [m] head-centre
     translation; max_overlap [m]; residual = |F + sum p A (-dd/dx)| / |F| (0 for a zero-load frame);
     edge_loading: any rim spring in contact; peak_interior [Pa]: peak over non-rim springs; iterations; status.
     """

@@ -298,3 +298,15 @@ def test_generic_overlap_model_path(clear10k):
     np.testing.assert_allclose(a.pressure, b.pressure, rtol=1e-9, atol=1e-9 * b.peak_pressure.max())
     assert a.residual.max() <= 1e-10
     assert any(r is not None and np.array_equal(r, rots[1]) for r in plain.seen)
+
+
+def test_load_out_of_the_cup_fails_honestly(clear10k):
+    """A load pointing 30 deg out of the opening cannot be carried by a frictionless hemisphere (the head
+    dislocates): the frame is reported FAILED with residual ~1 rather than a fake equilibrium, and the next
+    frame, warm-started from the last converged one, converges again."""
+    t = np.radians(120)
+    forces = np.array([[0.0, 0.0, F], [F * np.sin(t), 0.0, F * np.cos(t)], [0.0, 0.0, F]])
+    s = solve_history(clear10k.bed, clear10k.gap(), LAW, forces)
+    assert s.statuses() == [SolveStatus.CONVERGED, SolveStatus.FAILED, SolveStatus.CONVERGED]
+    assert s.residual[1] > 0.5 and s.residual[[0, 2]].max() <= 1e-10
+    assert s.peak_pressure[2] == pytest.approx(s.peak_pressure[0], rel=1e-9)
