@@ -1,0 +1,60 @@
+"""Built-in motions of the model, each a :class:`~msk.motion.Motion` with ground reactions that balance it.
+
+* ``"gait"`` / ``"gait-fast"``: level walking at ~1.0 / ~1.5 m/s, one stride from heel strike of the studied
+  leg to its next heel strike (:mod:`msk.motions.gait`).
+* ``"sit-to-stand"``: seat-off from a 50 cm chair to upright; ``"stand-to-sit"``: upright to seat contact
+  (:mod:`msk.motions.sit_to_stand`); both feet loaded, the seat carries nothing in these phases.
+* ``"one-leg-stance"``: static stance on the ``side`` foot (:mod:`msk.motions.stance`).
+
+Ground reactions come from the model's whole-body dynamics (:mod:`msk.motions.grf`), so the residual wrench of
+inverse dynamics is round-off by construction.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import UnknownNameError
+from ..motion import Motion
+
+__all__ = ["BUILTIN_MOTIONS", "builtin_motion"]
+
+BUILTIN_MOTIONS = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
+
+def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=None) -> Motion:
+    """The built-in motion ``name`` (one of :data:`BUILTIN_MOTIONS`) for ``model`` (default: generic MyoLeg).
+
+    side: studied leg (``"r"`` or ``"l"``): the gait cycle starts at its heel strike; the one-legged stance
+    stands on it. n_frames: frames per cycle / movement (>= 8).
+    """
+    from .grf import with_ground_reactions
+
+    if name not in BUILTIN_MOTIONS:
+        raise UnknownNameError("built-in motion", name, BUILTIN_MOTIONS)
+    if side not in ("r", "l"):
+        raise ValueError(f"side must be 'r' or 'l', got {side!r}")
+    if int(n_frames) != n_frames or n_frames < 8:
+        raise ValueError(f"n_frames must be an integer >= 8, got {n_frames!r}")
+    n_frames = int(n_frames)
+    if model is None:
+        from ..model import default_model
+
+        model = default_model()
+    if name in ("gait", "gait-fast"):
+        from .gait import gait_motion_kinematics
+        from .gait_curves import gait_pattern
+
+        motion, gk = gait_motion_kinematics(model, gait_pattern(name == "gait-fast"), side, n_frames)
+        u = np.linspace(0.0, 1.0, n_frames)
+        w = np.interp(u, np.append(gk.u, 1.0), np.append(gk.weight, gk.weight[0]))
+        other = "l" if side == "r" else "r"
+        return with_ground_reactions(model, motion, (side, other), np.stack([w, 1.0 - w], axis=1))
+    if name in ("sit-to-stand", "stand-to-sit"):
+        from .sit_to_stand import sit_to_stand_kinematics
+
+        motion = sit_to_stand_kinematics(model, n_frames, reverse=name == "stand-to-sit")
+        return with_ground_reactions(model, motion, ("r", "l"), np.full((n_frames, 2), 0.5))
+    from .stance import one_leg_stance_kinematics
+
+    motion = one_leg_stance_kinematics(model, side, n_frames)
+    return with_ground_reactions(model, motion, (side,), np.ones((n_frames, 1)))

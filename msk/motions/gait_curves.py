@@ -1,0 +1,103 @@
+"""Normative level-walking joint curves (one leg, heel strike at phase 0) for slow and fast walking.
+
+Key points are written from the textbook descriptions of normal gait (Perry & Burnfield, *Gait Analysis*, 2nd
+ed., ch. 4-8; Winter, *The Biomechanics and Motor Control of Human Gait*, 2nd ed., normative means), expressed
+in the OpenSim / MyoLeg pelvis frame:
+
+* **Hip flexion.** Clinical (Vicon) hip angles are measured from a pelvis tilted ~10 deg anteriorly (the ASIS-PSIS
+  line); the OpenSim pelvis frame is level in quiet standing, so the thigh angle to the vertical is what it
+  sees: about +22 deg at heel strike (clinical +30), -15 to -20 deg in terminal stance (clinical -10), peak
+  swing flexion +25 deg at ~85 %. Faster walking widens the range.
+* **Knee** (positive = flexion, MyoLeg range 0..120 deg): ~5 deg at heel strike, loading-response peak 15-20 deg
+  at ~15 %, near extension (~5 deg) at ~40 %, ~35-40 deg at toe-off, swing peak ~60 deg at ~72 %.
+* **Ankle** (positive = dorsiflexion): ~0 at heel strike, -5 deg plantar flexion in loading response, slow
+  dorsiflexion to ~+10 deg in terminal stance, push-off plantar flexion to ~-15..-20 deg just after toe-off,
+  back to neutral in mid swing.
+* **Hip adduction** ~+5 deg in loading response (contralateral pelvic drop), abduction ~-5 deg in early swing.
+* **Hip rotation** a few degrees (internal in stance, external at toe-off).
+* **Pelvis** (OpenSim angles): list +-3 deg once per cycle (swing side drops), rotation +-4 deg once per cycle
+  (studied side forward at its heel strike), tilt +-1 deg twice per cycle.
+
+Stance lasts longer in slow walking (62 % of the cycle at ~1.0 m/s, 59 % at ~1.5 m/s; Perry ch. 4, Winter
+ch. 1); key points are written on a 60 % stance template and warped so toe-off lands at the stance fraction.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .curves import Periodic, fit_periodic
+
+__all__ = ["GaitPattern", "gait_pattern", "LEG_CURVES"]
+
+LEG_CURVES = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle")
+
+# (phase on a 60 % stance template, degrees); "slow" and "fast" columns.
+_HIP = [(0.00, 21, 25), (0.05, 21, 25), (0.10, 19.5, 23), (0.15, 16, 19), (0.20, 12, 14), (0.25, 7.5, 9),
+        (0.30, 3, 4), (0.35, -1.5, -1), (0.40, -6, -6.5), (0.45, -10.5, -12), (0.50, -14, -16.5),
+        (0.54, -15.5, -18.5), (0.57, -14, -16), (0.60, -10, -11), (0.65, -3, -3), (0.70, 5, 6), (0.75, 12, 14),
+        (0.80, 18, 21), (0.85, 22, 25), (0.88, 23, 26.5), (0.92, 23, 26.5), (0.96, 22, 25.5)]
+_KNEE = [(0.00, 5, 5), (0.05, 10, 12), (0.10, 15, 19), (0.15, 17, 21), (0.20, 15.5, 19), (0.25, 12, 14),
+         (0.30, 8.5, 10), (0.35, 6, 7), (0.40, 5, 6), (0.45, 7, 8), (0.50, 12, 13), (0.55, 22, 23),
+         (0.60, 36, 38), (0.65, 50, 53), (0.70, 58, 62), (0.73, 60, 64), (0.76, 59, 63), (0.80, 53, 57),
+         (0.85, 40, 42), (0.90, 22, 23), (0.95, 8, 8)]
+_ANKLE = [(0.00, 0, 0), (0.04, -4, -5), (0.08, -5, -6), (0.12, -3, -3.5), (0.20, 2, 2), (0.30, 5, 5),
+          (0.40, 8, 8.5), (0.47, 10, 10), (0.52, 7, 6), (0.56, 0, -1), (0.60, -10, -12), (0.62, -14, -17),
+          (0.65, -15, -18), (0.70, -10, -12), (0.75, -5, -6), (0.80, -1.5, -2), (0.85, 0, 0), (0.90, 0.5, 0.5),
+          (0.95, 0.5, 0.5)]
+_ADD = [(0.00, 0, 0), (0.05, 2, 2.5), (0.10, 4, 4.5), (0.18, 5.5, 6), (0.25, 5, 5.5), (0.30, 4, 4.5),
+        (0.45, 2, 2), (0.50, 1, 1), (0.55, -1, -1), (0.65, -5, -5.5), (0.72, -6, -6.5), (0.85, -3, -3.5),
+        (0.92, -1, -1)]
+_ROT = [(0.00, 0, 0), (0.10, 2, 2.5), (0.20, 3, 3.5), (0.30, 2.5, 3), (0.40, 1.5, 1.5), (0.50, -0.5, -0.5),
+        (0.60, -3, -3.5), (0.70, -4, -4.5), (0.80, -3, -3), (0.90, -1.5, -1.5), (0.95, -0.5, -0.5),
+        (0.35, 2, 2.3), (0.75, -3.6, -4)]
+_TABLES = {"hip_flexion": _HIP, "knee_angle": _KNEE, "ankle_angle": _ANKLE, "hip_adduction": _ADD,
+           "hip_rotation": _ROT}
+
+
+@dataclass(frozen=True)
+class GaitPattern:
+    """One leg's joint curves [deg] (heel strike at phase 0) and the pelvis angles [deg], one stride.
+
+    speed: [m/s] walking speed; stance: stance fraction of the cycle (toe-off phase).
+    leg: curves by name (:data:`LEG_CURVES`); tilt, list_, rotation: OpenSim pelvis angles for the case where
+    the studied leg is the right one.
+    """
+
+    name: str
+    speed: float
+    stance: float
+    leg: dict[str, Periodic]
+    tilt: Periodic
+    list_: Periodic
+    rotation: Periodic
+
+
+def _warp(u: float, stance: float) -> float:
+    return u / 0.6 * stance if u <= 0.6 else stance + (u - 0.6) / 0.4 * (1.0 - stance)
+
+
+def _harmonic(amplitude: float, k: int, phase: float) -> Periodic:
+    c = np.zeros(2 * k + 1)
+    c[2 * k - 1] = amplitude * np.cos(2 * np.pi * k * phase)
+    c[2 * k] = amplitude * np.sin(2 * np.pi * k * phase)
+    return Periodic(c)
+
+
+def gait_pattern(fast: bool = False) -> GaitPattern:
+    """Normative pattern for slow (~1.0 m/s, stance 62 %) or fast (~1.5 m/s, stance 59 %) level walking."""
+    col = 2 if fast else 1
+    stance = 0.59 if fast else 0.62
+    leg = {name: fit_periodic([(_warp(p[0], stance), p[col]) for p in table], order=6)
+           for name, table in _TABLES.items()}
+    return GaitPattern(
+        name="gait-fast" if fast else "gait",
+        speed=1.5 if fast else 1.0,
+        stance=stance,
+        leg=leg,
+        tilt=_harmonic(1.0, 2, 0.05),  # posterior tilt peaks just after each heel strike
+        list_=_harmonic(-3.0 if not fast else -3.5, 1, 0.22),  # right side up (left drops) in right mid-stance
+        rotation=_harmonic(4.0 if not fast else 5.0, 1, 0.03),  # right side forward at right heel strike
+    )

@@ -1,0 +1,113 @@
+"""Ground reactions from the whole-body dynamics of the model, so the motion balances exactly.
+
+Total wrench
+------------
+With the states of :func:`msk.kinematics.states_from_motion`, the rows of ``M(q) qacc + c(q, qvel)`` (MuJoCo's
+recursive Newton-Euler, gravity included, no constraint or passive forces) that belong to the free joint are the
+generalised force the ground must supply: internal joint torques act on joint dofs only. The free joint's rows
+are the force in the world frame and the torque about the ``Full Body`` origin in its own frame; both are
+converted to a force and a moment about the world origin.
+
+Split between the feet
+----------------------
+Each loaded foot ``i`` gets ``F_i = w_i F`` (weights sum to one; smooth in double support). Parallel forces
+produce the required horizontal moment exactly when the load-weighted mean of their points of application is
+the *dynamic centre of pressure* ``p*``: the floor point about which the required moment is vertical. Each
+foot's centre of pressure is its sole contact point ``c_i`` (rolling heel -> toe) moved by the common shift
+``p* - sum_j w_j c_j`` (in single support that is ``p*`` itself). The vertical remainder is a free torque
+shared by the same weights. The wrench then matches the dynamics to round-off, and no foot gets a horizontal
+free torque (a foot cannot apply one).
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from ..kinematics import states_from_motion
+from ..motion import GroundReaction, Motion
+
+__all__ = ["required_wrench", "split_wrench", "with_ground_reactions", "sole_contacts"]
+
+
+def required_wrench(model, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
+    """External force [N] (n, 3) and moment about the world origin [N m] (n, 3) the motion needs (world frame)."""
+    m = model.model
+    d = mujoco.MjData(m)
+    states = states_from_motion(model, motion)
+    c = model._coupling()
+    rv = c["root_v"]
+    fb = model.body_id("Full Body")
+    force = np.empty((motion.n_frames, 3))
+    moment = np.empty((motion.n_frames, 3))
+    out = np.zeros(m.nv)
+    for k in range(motion.n_frames):
+        d.qpos[:], d.qvel[:] = states.qpos[k], states.qvel[k]
+        mujoco.mj_forward(m, d)
+        d.qacc[:] = states.qacc[k]
+        mujoco.mj_rne(m, d, 1, out)
+        f, tau_local = out[rv:rv + 3], out[rv + 3:rv + 6]
+        origin = d.xpos[fb]
+        force[k] = f
+        moment[k] = d.xmat[fb].reshape(3, 3) @ tau_local + np.cross(origin, f)
+    return force, moment
+
+
+def dynamic_cop(force: np.ndarray, moment: np.ndarray, floor_z: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Point on the floor about which the moment is vertical, (n, 3), and that vertical moment [N m] (n,)."""
+    fz = force[:, 2]
+    # moment about p: M - p x F; horizontal part zero with p = (x, y, floor_z)
+    x = (floor_z * force[:, 0] - moment[:, 1]) / fz
+    y = (floor_z * force[:, 1] + moment[:, 0]) / fz
+    p = np.stack([x, y, np.full_like(x, floor_z)], axis=1)
+    free = moment - np.cross(p, force)
+    return p, free[:, 2]
+
+
+def split_wrench(force: np.ndarray, moment: np.ndarray, bodies: tuple[str, ...], weights: np.ndarray,
+                 contacts: np.ndarray) -> tuple[GroundReaction, ...]:
+    """Ground reactions on ``bodies`` (see module docstring).
+
+    force, moment: (n, 3) required wrench (moment about the world origin). weights: (n, k), rows sum to 1.
+    contacts: [m] (n, k, 3) sole contact point of each foot on the floor (world).
+    """
+    p_star, free_z = dynamic_cop(force, moment)
+    mean_c = np.einsum("nk,nki->ni", weights, contacts)
+    shift = p_star - mean_c
+    out = []
+    for i, body in enumerate(bodies):
+        w = weights[:, i:i + 1]
+        point = contacts[:, i] + shift
+        point[:, 2] = 0.0
+        torque = np.zeros_like(force)
+        torque[:, 2] = w[:, 0] * free_z
+        out.append(GroundReaction(body, w * force, point, torque))
+    return tuple(out)
+
+
+def sole_contacts(model, motion: Motion, sides: tuple[str, ...]) -> np.ndarray:
+    """[m] (n, k, 3) world position of each foot's sole contact point (lowest point of its rocker sole)."""
+    from .foot import sole_of
+
+    m = model.model
+    d = mujoco.MjData(m)
+    states = states_from_motion(model, motion)
+    soles = [sole_of(model, s) for s in sides]
+    ids = [model.body_id(f"calcn_{s}") for s in sides]
+    out = np.empty((motion.n_frames, len(sides), 3))
+    for k in range(motion.n_frames):
+        d.qpos[:] = states.qpos[k]
+        mujoco.mj_kinematics(m, d)
+        for i, (sole, b) in enumerate(zip(soles, ids)):
+            r = d.xmat[b].reshape(1, 3, 3)
+            out[k, i] = d.xpos[b] + r[0] @ sole.contact(r)[0]
+    return out
+
+
+def with_ground_reactions(model, motion: Motion, sides: tuple[str, ...], weights: np.ndarray) -> Motion:
+    """``motion`` with ground reactions on the feet ``sides`` (``calcn_<side>``) that balance its dynamics."""
+    force, moment = required_wrench(model, motion)
+    contacts = sole_contacts(model, motion, sides)
+    grfs = split_wrench(force, moment, tuple(f"calcn_{s}" for s in sides), np.asarray(weights, float), contacts)
+    return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
+                  motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)

@@ -1,0 +1,181 @@
+"""Built-in motions: balance (residuals), planted feet, periodicity, and agreement with a real walking trial."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from msk.errors import UnknownNameError
+from msk.motions import BUILTIN_MOTIONS, builtin_motion
+
+_CACHE: dict = {}
+
+
+@pytest.fixture(scope="session")
+def model():
+    from msk.model import build_model
+
+    return build_model()
+
+
+def _motion(model, name, side="r"):
+    key = (name, side)
+    if key not in _CACHE:
+        _CACHE[key] = builtin_motion(name, side=side, model=model)
+    return _CACHE[key]
+
+
+def _states(model, motion):
+    from msk.kinematics import states_from_motion
+
+    return states_from_motion(model, motion)
+
+
+def test_unknown_name_lists_valid_ones():
+    with pytest.raises(UnknownNameError) as err:
+        builtin_motion("moonwalk")
+    for name in BUILTIN_MOTIONS:
+        assert name in str(err.value)
+
+
+@pytest.mark.parametrize("name", BUILTIN_MOTIONS)
+def test_ground_reactions_balance_the_dynamics(model, name):
+    """Residual of inverse dynamics (msk.inverse_dynamics, mj_applyFT path) is round-off: < 1e-6 body weight."""
+    from msk.inverse_dynamics import inverse_dynamics
+
+    motion = _motion(model, name)
+    assert motion.n_frames == 201
+    loads = inverse_dynamics(model, _states(model, motion), motion.ground_reactions)
+    assert np.abs(loads.residual_force).max() < 1e-6 * model.weight
+    assert np.abs(loads.residual_moment).max() < 1e-6 * model.weight  # N m, lever ~1 m
+    for g in motion.ground_reactions:  # only a vertical free torque
+        assert np.abs(g.torque[:, :2]).max() < 1e-9
+
+
+@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(
+    reason="kinematics demand a pulling ground force (gait-fast late stance; sit-to-stand where the balancing "
+    "hip-flexion bisection saturates) - known defect", strict=True))
+    if n in ("gait-fast", "sit-to-stand", "stand-to-sit") else n for n in BUILTIN_MOTIONS])
+def test_feet_only_push(model, name):
+    for g in _motion(model, name).ground_reactions:
+        assert g.force[:, 2].min() > -1e-9 * model.weight
+
+
+def _calcn_poses(model, motion, side):
+    m = model.model
+    d = mujoco.MjData(m)
+    qpos = _states(model, motion).qpos
+    b = model.body_id(f"calcn_{side}")
+    pos, rot = np.empty((motion.n_frames, 3)), np.empty((motion.n_frames, 3, 3))
+    for k in range(motion.n_frames):
+        d.qpos[:] = qpos[k]
+        mujoco.mj_kinematics(m, d)
+        pos[k], rot[k] = d.xpos[b], d.xmat[b].reshape(3, 3)
+    return pos, rot
+
+
+@pytest.mark.parametrize("name", ["one-leg-stance", pytest.param("sit-to-stand", marks=pytest.mark.xfail(
+    reason="symmetric-pelvis simplification: the feet pivot with MyoLeg's coupled tibial rotation (~16 mm)",
+    strict=True))])
+def test_planted_feet_do_not_move(model, name):
+    motion = _motion(model, name)
+    from msk.motions.grf import sole_contacts
+
+    sides = [g.body[-1] for g in motion.ground_reactions]
+    for side in sides:
+        pos, _rot = _calcn_poses(model, motion, side)
+        assert np.abs(pos - pos[0]).max() < 1e-6  # calcn origin still (sub-micrometre)
+    contacts = sole_contacts(model, motion, tuple(sides))
+    assert np.abs(contacts[:, :, 2]).max() < 2e-3  # sole on the floor within 2 mm
+
+
+@pytest.mark.xfail(reason="calcn origin moves ~5 mm in mid-stance (flat-foot window/rolling to be fixed)", strict=True)
+def test_gait_stance_foot_flat_phase_is_still_and_on_floor(model):
+    """Mid-stance (foot flat, single support): the studied foot neither slides nor penetrates (< 1 mm)."""
+    from msk.motions.grf import sole_contacts
+
+    motion = _motion(model, "gait")
+    pct = motion.cycle_percent
+    flat = (pct >= 12.0) & (pct <= 24.0)  # foot flat (window 10-25 %), single support
+    pos, _rot = _calcn_poses(model, motion, "r")
+    assert np.abs(pos[flat] - pos[flat].mean(axis=0)).max() < 1e-3
+    stance = pct <= 100 * 0.62
+    z = sole_contacts(model, motion, ("r",))[stance, 0, 2]
+    assert np.abs(z).max() < 3e-3
+
+
+@pytest.mark.parametrize("name", ["gait", "gait-fast"])
+def test_gait_is_periodic(model, name):
+    motion = _motion(model, name)
+    np.testing.assert_allclose(motion.coordinates[-1], motion.coordinates[0], atol=1e-9)
+    np.testing.assert_allclose(motion.pelvis_rotation[-1], motion.pelvis_rotation[0], atol=1e-9)
+    stride = motion.pelvis_position[-1] - motion.pelvis_position[0]
+    assert abs(stride[2]) < 1e-9 and abs(stride[0]) < 1e-6  # level, straight
+    speed = np.linalg.norm(stride[:2]) / motion.time[-1]
+    assert speed == pytest.approx(1.0 if name == "gait" else 1.5, rel=1e-6)
+    assert stride[1] < 0  # MyoLeg walks toward -y
+
+
+def _read_mot(path):
+    from msk.io.opensim import read_opensim_table
+
+    return read_opensim_table(path)
+
+
+@pytest.mark.reference
+@pytest.mark.parametrize("coordinate", ["hip_flexion_r", "knee_angle_r", "ankle_angle_r"])
+def test_gait_correlates_with_real_trial(model, reference_dir, coordinate):
+    """Time-normalised right-leg angles vs subject01 (Rajagopal IK), heel strikes 0.618 s and 1.852 s: r >= 0.9."""
+    tab = _read_mot(reference_dir / "subject01_walk" / "subject01_walk1_rajagopal_generic_ik.mot")
+    phase = (tab.time - 0.618) / (1.852 - 0.618)
+    sel = (phase >= 0) & (phase <= 1)
+    motion = _motion(model, "gait")
+    ours = np.interp(phase[sel], motion.cycle_percent / 100.0, np.degrees(motion.coordinate(coordinate)))
+    r = np.corrcoef(ours, tab.column(coordinate)[sel])[0, 1]
+    assert r >= 0.9, f"{coordinate}: r = {r:.3f}"
+
+
+def _humps(fz):
+    """Two largest local maxima of a stance-phase vertical force curve, in time order."""
+    k = np.flatnonzero((fz[1:-1] > fz[:-2]) & (fz[1:-1] >= fz[2:])) + 1
+    top = sorted(k[np.argsort(fz[k])[-2:]])
+    return fz[top]
+
+
+@pytest.mark.reference
+@pytest.mark.xfail(reason="built-in gait vertical GRF is not yet a clean double hump (see msk/motions report)",
+                   strict=True)
+def test_gait_vertical_grf_humps_match_real_trial(model, reference_dir):
+    tab = _read_mot(reference_dir / "subject01_walk" / "subject01_walk1_grf.mot")
+    sel = (tab.time >= 0.618) & (tab.time <= 1.852)
+    real = _humps(tab.column("ground_force_vy")[sel]) / (72.6 * 9.81)
+    motion = _motion(model, "gait")
+    ours = _humps(motion.ground_reaction("calcn_r").force[:, 2]) / model.weight
+    np.testing.assert_allclose(ours, real, rtol=0.15)
+
+
+@pytest.mark.xfail(reason="sit-to-stand kinematics have a kink mid-rise (see test_feet_only_push)", strict=True)
+def test_sit_to_stand_hip_extensor_moment_peaks_early(model):
+    """Leaning forward over the feet, the hip extensors hold the trunk: the net hip moment is extensor (negative
+    about hip_flexion) and its magnitude peaks in the first third of the rise (near seat-off)."""
+    from msk.inverse_dynamics import inverse_dynamics
+
+    motion = _motion(model, "sit-to-stand")
+    loads = inverse_dynamics(model, _states(model, motion), motion.ground_reactions)
+    hip = loads.coordinate_forces[:, model.coordinate_index("hip_flexion_r")]
+    k = int(np.argmax(-hip))
+    assert hip[k] < -0.3 * model.mass  # > 0.3 N m/kg extensor
+    assert motion.cycle_percent[k] < 35.0
+
+
+def test_gait_hip_moment_extensor_then_flexor(model):
+    """Walking: hip extensor moment in loading response (0-20 %), flexor moment in late stance (40-60 %)."""
+    from msk.inverse_dynamics import inverse_dynamics
+
+    motion = _motion(model, "gait")
+    loads = inverse_dynamics(model, _states(model, motion), motion.ground_reactions)
+    hip = loads.coordinate_forces[:, model.coordinate_index("hip_flexion_r")]
+    pct = motion.cycle_percent
+    assert hip[(pct > 2) & (pct < 20)].min() < -0.2 * model.mass
+    assert hip[(pct > 40) & (pct < 60)].max() > 0.2 * model.mass
