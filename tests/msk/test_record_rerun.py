@@ -69,6 +69,21 @@ def test_entities_and_timelines(replay, synthetic):
     assert len(reader.blueprints()) == 1
 
 
+def test_viewer_loader_verifies_the_files(replay):
+    """The rerun CLI (the viewer's own Rust loader) verifies the replay and the shipped blueprint."""
+    import shutil
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    exe = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
+    if exe is None:
+        pytest.skip("rerun executable not installed")
+    for path in (replay[1], DEFAULT_BLUEPRINT_PATH):
+        done = subprocess.run([exe, "rrd", "verify", str(path)], capture_output=True, text=True, timeout=60)
+        assert done.returncode == 0, done.stdout + done.stderr
+
+
 def test_hip_force_and_pressure_are_the_inputs(replay, synthetic):
     data, _ = replay
     f = synthetic["hip_force_bw"]
