@@ -15,7 +15,7 @@ from pathlib import Path
 import rerun.blueprint as rrb
 
 from ..io.atomic import atomic_path
-from .rerun_log import ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD
+from .entities import ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD
 
 __all__ = ["replay_blueprint", "write_blueprint", "DEFAULT_BLUEPRINT_PATH", "main"]
 

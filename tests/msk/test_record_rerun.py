@@ -180,7 +180,7 @@ def test_failure_mid_write_leaves_no_file(tmp_path, synthetic, monkeypatch):
     def fail(*args, **kwargs):
         raise RuntimeError("interrupted mid-write")
 
-    monkeypatch.setattr(rerun_log, "_log_scalars", fail)
+    monkeypatch.setattr(rerun_log, "log_scalars", fail)
     with pytest.raises(RuntimeError, match="interrupted mid-write"):
         record_replay(tmp_path / "run.rrd", **synthetic)
     assert list(tmp_path.iterdir()) == []
