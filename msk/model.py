@@ -131,8 +131,12 @@ def _compile(spec: mujoco.MjSpec, analysis: bool) -> mujoco.MjModel:
     return m
 
 
-def _myoleg_spec(scale, implant: ImplantConfig) -> mujoco.MjSpec:
+def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool) -> mujoco.MjSpec:
     spec = load_myoleg_spec()
+    if hip_wraps:
+        from .wraps import add_wrap_surfaces
+
+        add_wrap_surfaces(spec)
     if scale is not None:
         from .scaling import scale_spec
 
@@ -145,10 +149,10 @@ def _names(model: mujoco.MjModel, objtype: mujoco.mjtObj, count: int) -> tuple[s
     return tuple(mujoco.mj_id2name(model, objtype, i) or "" for i in range(count))
 
 
-def _rebuild(scale, implant, xml):
+def _rebuild(scale, implant, xml, hip_wraps=False):
     if xml is not None:
         return model_from_xml(xml)
-    return build_model(scale=scale, implant=implant)
+    return build_model(scale=scale, implant=implant, hip_wraps=hip_wraps)
 
 
 @dataclass(frozen=True, eq=False)
@@ -165,10 +169,11 @@ class MskModel:
     coordinate_names: tuple[str, ...]
     muscle_names: tuple[str, ...]
     xml: str | None = None
+    hip_wraps: bool = False
     _cache: dict = field(default_factory=dict, repr=False)
 
     def __reduce__(self):
-        return (_rebuild, (self.scale, self.implant, self.xml))
+        return (_rebuild, (self.scale, self.implant, self.xml, self.hip_wraps))
 
     # ---------------------------------------------------------------- names
     def _id(self, objtype: mujoco.mjtObj, kind: str, name: str, model: mujoco.MjModel | None = None) -> int:
@@ -365,9 +370,9 @@ def _check_side(side: str) -> str:
     return side
 
 
-def _finish(model, analysis, scale, implant, coords, xml) -> MskModel:
+def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False) -> MskModel:
     muscles = _names(model, mujoco.mjtObj.mjOBJ_ACTUATOR, model.nu)
-    mm = MskModel(model, analysis, scale, implant, tuple(coords), muscles, xml)
+    mm = MskModel(model, analysis, scale, implant, tuple(coords), muscles, xml, hip_wraps)
     mm.joint_id(ROOT_JOINT)
     for n in coords:
         mm.joint_id(n)
@@ -377,13 +382,18 @@ def _finish(model, analysis, scale, implant, coords, xml) -> MskModel:
     return mm
 
 
-def build_model(*, scale=None, implant: ImplantConfig | None = None) -> MskModel:
-    """Compose MyoLeg + project pieces. ``scale``: :class:`msk.scaling.SubjectScale` or None (generic model)."""
+def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: bool = False) -> MskModel:
+    """Compose MyoLeg + project pieces.
+
+    scale: :class:`msk.scaling.SubjectScale` or None (generic model). implant: sites of the implant head and cup.
+    hip_wraps: route glmax1/glmax2 over their pelvis wrap cylinders as in Rajagopal 2016 (``models/hip_wraps.xml``;
+        matters in deep hip flexion, e.g. sit-to-stand; unchanged paths near extension).
+    """
     implant = ImplantConfig() if implant is None else implant
-    model = _compile(_myoleg_spec(scale, implant), analysis=False)
-    analysis = _compile(_myoleg_spec(scale, implant), analysis=True)
+    model = _compile(_myoleg_spec(scale, implant, hip_wraps), analysis=False)
+    analysis = _compile(_myoleg_spec(scale, implant, hip_wraps), analysis=True)
     coords = tuple(f"{c}_{s}" for s in SIDES for c in _COORDS_PER_SIDE)
-    return _finish(model, analysis, scale, implant, coords, None)
+    return _finish(model, analysis, scale, implant, coords, None, hip_wraps)
 
 
 def model_from_xml(xml: str) -> MskModel:
