@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Periodic", "fit_periodic", "smoothstep", "smoothstep_d", "blend_window"]
+__all__ = ["Periodic", "fit_periodic", "smoothstep", "smoothstep_d", "blend_window", "rise_profile"]
 
 
 @dataclass(frozen=True)
@@ -100,3 +100,15 @@ def blend_window(u, start: float, end: float) -> np.ndarray:
     """Periodic weight that rises 0 -> 1 over phases [start, end] (cycles, wrapping at 1) via :func:`smoothstep`."""
     width = (end - start) % 1.0
     return smoothstep(((np.asarray(u, dtype=np.float64) - start) % 1.0) / width)
+
+
+def rise_profile(x, a: float = 2.5, b: float = 4.0) -> np.ndarray:
+    """Monotone 0 -> 1 over x in [0, 1]: the regularised incomplete beta function I_x(a, b).
+
+    a = b = 3 is the minimum-jerk quintic (:func:`smoothstep`); a < b moves the peak speed earlier (to
+    (a - 1) / (a + b - 2)), as in rising from a chair, where the body is accelerated hardest just after seat-off.
+    Velocity and acceleration are zero at both ends for a, b > 2.
+    """
+    from scipy.special import betainc
+
+    return betainc(a, b, np.clip(np.asarray(x, dtype=np.float64), 0.0, 1.0))

@@ -15,7 +15,7 @@ from ..kinematics import pelvis_offset
 from ..motion import WORLD_FROM_OPENSIM
 from .fk import poses_in_pelvis
 
-__all__ = ["pelvis_on_planted_foot", "com_world", "NEUTRAL_FOOT"]
+__all__ = ["pelvis_on_planted_foot", "com_world", "NEUTRAL_FOOT", "WorldFK"]
 
 #: world_from_calcn of a flat foot pointing forward (-y world): the calcn frame at the neutral pose.
 NEUTRAL_FOOT = WORLD_FROM_OPENSIM
@@ -50,3 +50,25 @@ def com_world(model, coords: np.ndarray, position: np.ndarray, world_from_pelvis
         mujoco.mj_comPos(m, d)
         out[k] = d.subtree_com[0]
     return out
+
+
+class WorldFK:
+    """One-frame forward kinematics in the world: body poses and the whole-body centre of mass."""
+
+    def __init__(self, model, bodies: tuple[str, ...]) -> None:
+        self.model = model
+        self.data = mujoco.MjData(model.model)
+        self.fb_from_pelvis, self.pelvis_in_fb = pelvis_offset(model)
+        self.ids = [model.body_id(b) for b in bodies]
+        self._quat = np.zeros(4)
+
+    def __call__(self, coords: np.ndarray, position: np.ndarray, world_from_pelvis: np.ndarray):
+        """(rotations (k, 3, 3), origins (k, 3), centre of mass (3,)) for coords (14,) and the pelvis pose."""
+        m, d = self.model.model, self.data
+        world_from_fb = world_from_pelvis @ self.fb_from_pelvis.T
+        mujoco.mju_mat2Quat(self._quat, world_from_fb.ravel())
+        root = np.concatenate([position - world_from_fb @ self.pelvis_in_fb, self._quat])
+        d.qpos[:] = self.model.full_qpos(root[None], coords[None])[0]
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        return d.xmat[self.ids].reshape(-1, 3, 3).copy(), d.xpos[self.ids].copy(), d.subtree_com[0].copy()

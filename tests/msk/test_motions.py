@@ -54,12 +54,45 @@ def test_ground_reactions_balance_the_dynamics(model, name):
 
 
 @pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(
-    reason="kinematics demand a pulling ground force (gait-fast late stance; sit-to-stand where the balancing "
-    "hip-flexion bisection saturates) - known defect", strict=True))
-    if n in ("gait-fast", "sit-to-stand", "stand-to-sit") else n for n in BUILTIN_MOTIONS])
+    reason="gait-fast kinematics demand a pulling ground force in late stance - known defect", strict=True))
+    if n in ("gait-fast",) else n for n in BUILTIN_MOTIONS])
 def test_feet_only_push(model, name):
     for g in _motion(model, name).ground_reactions:
         assert g.force[:, 2].min() > -1e-9 * model.weight
+
+
+@pytest.mark.parametrize("name", ["sit-to-stand", "stand-to-sit", "one-leg-stance"])
+def test_centre_of_pressure_stays_under_the_feet(model, name):
+    """Planted flat feet: each centre of pressure lies on the sole (between heel and toe, within the foot width)."""
+    from msk.motions.foot import sole_of
+
+    motion = _motion(model, name)
+    for g in motion.ground_reactions:
+        side = g.body[-1]
+        pos, rot = _calcn_poses(model, motion, side)
+        local = np.einsum("nji,nj->ni", rot, g.point - pos)  # calcn frame
+        sole = sole_of(model, side)
+        assert local[:, 0].min() > sole.heel[0] - 0.03 and local[:, 0].max() < sole.toe[0] + 0.02
+        assert np.abs(local[:, 2] - sole.z).max() < 0.05
+
+
+def test_stand_to_sit_is_sit_to_stand_reversed(model):
+    """Reversing time leaves accelerations unchanged, so the ground reactions are the same, frame-reversed."""
+    up, down = _motion(model, "sit-to-stand"), _motion(model, "stand-to-sit")
+    np.testing.assert_allclose(down.coordinates, up.coordinates[::-1], atol=1e-12)
+    for a, b in zip(up.ground_reactions, down.ground_reactions):
+        np.testing.assert_allclose(b.force, a.force[::-1], atol=1e-6 * model.weight)
+        np.testing.assert_allclose(b.point, a.point[::-1], atol=1e-6)
+
+
+def test_sit_to_stand_starts_from_a_50cm_chair(model):
+    """Hip centres at seat-off ~0.5 m seat + ischial tuberosities (~0.05-0.12 m below the hip centre)."""
+    m = model.model
+    d = mujoco.MjData(m)
+    d.qpos[:] = _states(model, _motion(model, "sit-to-stand")).qpos[0]
+    mujoco.mj_kinematics(m, d)
+    z = d.xpos[model.body_id("femur_r")][2]
+    assert 0.55 < z < 0.62
 
 
 def _calcn_poses(model, motion, side):
@@ -75,9 +108,7 @@ def _calcn_poses(model, motion, side):
     return pos, rot
 
 
-@pytest.mark.parametrize("name", ["one-leg-stance", pytest.param("sit-to-stand", marks=pytest.mark.xfail(
-    reason="symmetric-pelvis simplification: the feet pivot with MyoLeg's coupled tibial rotation (~16 mm)",
-    strict=True))])
+@pytest.mark.parametrize("name", ["one-leg-stance", "sit-to-stand", "stand-to-sit"])
 def test_planted_feet_do_not_move(model, name):
     motion = _motion(model, name)
     from msk.motions.grf import sole_contacts
@@ -155,7 +186,6 @@ def test_gait_vertical_grf_humps_match_real_trial(model, reference_dir):
     np.testing.assert_allclose(ours, real, rtol=0.15)
 
 
-@pytest.mark.xfail(reason="sit-to-stand kinematics have a kink mid-rise (see test_feet_only_push)", strict=True)
 def test_sit_to_stand_hip_extensor_moment_peaks_early(model):
     """Leaning forward over the feet, the hip extensors hold the trunk: the net hip moment is extensor (negative
     about hip_flexion) and its magnitude peaks in the first third of the rise (near seat-off)."""
