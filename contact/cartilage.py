@@ -108,6 +108,10 @@ class CartilageGap:
     surface: SphereSurface | RadialHeightMap
     _cache: dict = field(default_factory=dict, repr=False)
 
+    def __post_init__(self):
+        object.__setattr__(self, "_pt", np.ascontiguousarray(np.asarray(self.points, dtype=float).T))
+        object.__setattr__(self, "_nt", np.ascontiguousarray(np.asarray(self.normals, dtype=float).T))
+
     @property
     def n_springs(self) -> int:
         return int(self.points.shape[0])
@@ -116,18 +120,20 @@ class CartilageGap:
     def rotation_invariant(self) -> bool:
         return isinstance(self.surface, SphereSurface)
 
-    def _query(self, x, rotation):
-        w = self.points - np.asarray(x, dtype=float)
+    def _query(self, x, rotation, channels=False):
+        """(3,n) layout: Q or None, rho (n,), grad rho (3,n) head frame, channels, |q| (n,), u (3,n) head frame."""
+        w = self._pt - np.asarray(x, dtype=float).reshape(3, 1)
         Q = None if (rotation is None or self.rotation_invariant) else np.asarray(rotation, dtype=float)
-        q = w if Q is None else w @ Q
-        rho, g, ch = self.surface.lookup(q)
-        r = np.sqrt(np.einsum("ij,ij->i", q, q))
-        u = q / r[:, None]
-        if np.any(np.isnan(rho)):
-            i = int(np.argmax(np.isnan(rho)))
-            raise MeshError(f"the femoral surface has no data where {int(np.isnan(rho).sum())} springs look (first: "
-                            f"spring {i}, head-frame direction {np.round(u[i], 4).tolist()}): a hole, or the surface "
-                            "does not cover the acetabulum in this head orientation")
+        q = w if Q is None else Q.T @ w
+        rho, g, ch = self.surface.lookup_t(q, channels=channels)
+        r = np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2])
+        u = q / r
+        if np.isnan(rho).any():
+            bad = np.isnan(rho)
+            i = int(np.argmax(bad))
+            raise MeshError(f"the femoral surface has no data where {int(bad.sum())} springs look (first: spring {i}, "
+                            f"head-frame direction {np.round(u[:, i], 4).tolist()}): a hole, or the surface does not "
+                            "cover the acetabulum in this head orientation")
         return Q, rho, g, ch, r, u
 
     def frame_factors(self, rotation=None) -> tuple[np.ndarray, np.ndarray]:
@@ -135,27 +141,39 @@ class CartilageGap:
         key = None if (rotation is None or self.rotation_invariant) else np.asarray(rotation, float).tobytes()
         hit = self._cache.get(key)
         if hit is None:
-            Q, rho, g, ch, r, u = self._query(np.zeros(3), rotation)
+            Q, rho, g, ch, r, u = self._query(np.zeros(3), rotation, channels=True)
+            ch = ch.T
             if np.any(np.isnan(ch)):
                 i = int(np.argmax(np.isnan(ch).any(axis=1)))
                 raise MeshError(f"no femoral cartilage thickness under spring {i} (head-frame direction "
-                                f"{np.round(u[i], 4).tolist()}): the femoral bone surface does not cover it")
-            m = self.normals if Q is None else self.normals @ Q
-            s = -np.einsum("ij,ij->i", u - g, m)
+                                f"{np.round(u[:, i], 4).tolist()}): the femoral bone surface does not cover it")
+            m = self._nt if Q is None else Q.T @ self._nt
+            s = -((u - g) * m).sum(axis=0)
             if np.any(s <= 0.2):
                 i = int(np.argmin(s))
                 raise MeshError(f"spring {i} meets the femoral surface at {np.degrees(np.arccos(min(s[i], 1))):.0f} "
                                 "deg from its normal (> 78 deg): the surfaces do not face each other there")
             if len(self._cache) > 8:
                 self._cache.clear()
-            hit = self._cache[key] = (s, ch)
-        return hit
+            hit = self._cache[key] = (s, ch, 1.0 / s)
+        return hit[0], hit[1]
+
+    def overlap_active_t(self, x, rotation=None):
+        """Solver fast path: d (n,), indices of springs with d > 0, their dd/dx transposed (3, m)."""
+        self.frame_factors(rotation)
+        key = None if (rotation is None or self.rotation_invariant) else np.asarray(rotation, float).tobytes()
+        inv_s = self._cache[key][2]
+        Q, rho, g, _, r, u = self._query(x, rotation)
+        d = (rho - r) * inv_s
+        idx = np.flatnonzero(d > 0.0)
+        jt = (np.take(u, idx, axis=1) - np.take(g, idx, axis=1)) * inv_s[idx]
+        return d, idx, (jt if Q is None else Q @ jt)
 
     def overlap(self, x, rotation=None):
         s, _ = self.frame_factors(rotation)
         Q, rho, g, _, r, u = self._query(x, rotation)
-        jac = (u - g) / s[:, None]
-        return (rho - r) / s, (jac if Q is None else jac @ Q.T)
+        jt = (u - g) / s
+        return (rho - r) / s, (jt if Q is None else Q @ jt).T
 
 
 @dataclass(frozen=True, eq=False)

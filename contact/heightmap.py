@@ -52,13 +52,18 @@ class SphereSurface:
 
     def lookup(self, q: np.ndarray):
         """q (n,3) [m] points relative to the centre (head frame) -> rho (n,), d rho/d q (n,3), channels (n,k)."""
-        n = q.shape[0]
-        return np.full(n, self.radius), np.zeros((n, 3)), np.tile(np.asarray(self.channels, float), (n, 1))
+        rho, g, ch = self.lookup_t(np.ascontiguousarray(np.asarray(q, dtype=float).T), channels=True)
+        return rho, g.T, ch.T
+
+    def lookup_t(self, q_t: np.ndarray, *, channels: bool = False):
+        """Transposed layout: q_t (3,n) -> rho (n,), gradient (3,n), channels (k,n) or None."""
+        n = q_t.shape[1]
+        ch = np.tile(np.asarray(self.channels, float)[:, None], (1, n)) if channels else None
+        return np.full(n, self.radius), np.zeros((3, n)), ch
 
 
-def _map_coords(qb: np.ndarray):
-    """qb (n,3) points in the map basis -> X, Y and their Jacobians dX/dqb, dY/dqb (n,3) each."""
-    q1, q2, c = qb[:, 0], qb[:, 1], qb[:, 2]
+def _map_coords(q1, q2, c):
+    """Map-basis coordinates (rows) -> X, Y (n,) and their Jacobians dX/dqb, dY/dqb as (3, n) each."""
     s2 = q1 * q1 + q2 * q2
     tiny = s2 < 1e-24 * (s2 + c * c)  # on the axis: any azimuth; nudge to keep the 0/0 limits finite
     if np.any(tiny):
@@ -71,8 +76,9 @@ def _map_coords(qb: np.ndarray):
     X, Y = f * q1, f * q2
     cs = c / (s2 * r2)
     fs = f / s2
-    jX = np.stack([cs * q1 * q1 + fs * q2 * q2, (cs - fs) * q1 * q2, -q1 / r2], axis=1)
-    jY = np.stack([(cs - fs) * q1 * q2, cs * q2 * q2 + fs * q1 * q1, -q2 / r2], axis=1)
+    q12 = (cs - fs) * q1 * q2
+    jX = np.array([cs * q1 * q1 + fs * q2 * q2, q12, -q1 / r2])
+    jY = np.array([q12, cs * q2 * q2 + fs * q1 * q1, -q2 / r2])
     return X, Y, jX, jY, psi
 
 
@@ -97,6 +103,7 @@ class RadialHeightMap:
         object.__setattr__(self, "values", v)
         object.__setattr__(self, "_h", 2.0 * self.half_width / (v.shape[0] - 1))
         object.__setattr__(self, "_flat", v.reshape(-1, v.shape[2]))
+        object.__setattr__(self, "_rho", np.ascontiguousarray(v[:, :, 0].ravel()))
 
     @property
     def spacing(self) -> float:
@@ -160,7 +167,8 @@ class RadialHeightMap:
         r = np.linalg.norm(v, axis=1)
         if np.any(r <= 0):
             raise MeshError(f"{name}: a vertex sits at the head centre; the surface must surround the centre")
-        X, Y, _, _, psi = _map_coords(v @ B.T)
+        vb = v @ B.T
+        X, Y, _, _, psi = _map_coords(vb[:, 0], vb[:, 1], vb[:, 2])
         xy = np.column_stack([X, Y])
         # star-shapedness: every face must be seen from the centre from the same side
         tri = v[f]
@@ -212,8 +220,14 @@ class RadialHeightMap:
 
         NaN where the direction is beyond psi_max or falls in a hole of the map.
         """
+        rho, g, ch = self.lookup_t(np.ascontiguousarray(np.asarray(q, dtype=float).T), channels=True)
+        return rho, g.T, ch.T
+
+    def lookup_t(self, q_t: np.ndarray, *, channels: bool = False):
+        """Transposed layout (fast): q_t (3,m) -> rho (m,), gradient (3,m), channels (k,m) or None."""
         B = self.basis
-        X, Y, jX, jY, psi = _map_coords(q @ B.T)
+        qb = B @ q_t
+        X, Y, jX, jY, psi = _map_coords(qb[0], qb[1], qb[2])
         n = self.values.shape[0]
         h = self._h
         fi = (X + self.half_width) / h
@@ -223,15 +237,21 @@ class RadialHeightMap:
         t = fi - i0
         s = fj - j0
         k = i0 * n + j0
-        V = self._flat
+        V = self._rho
         v00, v10, v01, v11 = V[k], V[k + n], V[k + 1], V[k + n + 1]
-        t_, s_ = t[:, None], s[:, None]
-        val = (1 - t_) * ((1 - s_) * v00 + s_ * v01) + t_ * ((1 - s_) * v10 + s_ * v11)
-        dX = ((1 - s) * (v10[:, 0] - v00[:, 0]) + s * (v11[:, 0] - v01[:, 0])) / h
-        dY = ((1 - t) * (v01[:, 0] - v00[:, 0]) + t * (v11[:, 0] - v10[:, 0])) / h
-        grad_b = dX[:, None] * jX + dY[:, None] * jY
-        rho = val[:, 0]
+        a0, a1 = v00 + s * (v01 - v00), v10 + s * (v11 - v10)
+        rho = a0 + t * (a1 - a0)
+        dX = (a1 - a0) / h
+        dY = ((v01 - v00) + t * ((v11 - v10) - (v01 - v00))) / h
+        grad = B.T @ (dX * jX + dY * jY)
         far = psi > self.psi_max
         if np.any(far):
             rho = np.where(far, np.nan, rho)
-        return rho, grad_b @ B, val[:, 1:]
+        ch = None
+        if channels:
+            W = self._flat[:, 1:]
+            tt, ss = t[:, None], s[:, None]
+            ch = ((1 - tt) * ((1 - ss) * W[k] + ss * W[k + 1]) + tt * ((1 - ss) * W[k + n] + ss * W[k + n + 1])).T
+            if np.any(far):
+                ch = np.where(far, np.nan, ch)
+        return rho, grad, ch
