@@ -28,9 +28,16 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import GeometryError, LoadError, MeshError
+from .errors import ContactError, GeometryError, LoadError, MeshError
 from .heightmap import RadialHeightMap, SphereSurface
-from .laws import LogLaw, SpringLaw
+from .laws import (
+    LinearLaw,
+    LogLaw,
+    SecantStiffeningLaw,
+    SpringLaw,
+    TangentStiffeningLaw,
+    literal_cartilage_law,
+)
 from .natural_hip import NaturalHip, pelvis_to_hip_matrix
 from .series import ContactSeries, stack_frames
 from .series_law import layered_law
@@ -41,6 +48,10 @@ __all__ = [
     "CARTILAGE_NU",
     "REGION_NAMES",
     "default_cartilage_law",
+    "CARTILAGE_LAW_NAMES",
+    "cartilage_law",
+    "regional_split",
+    "surface_cop",
     "CartilageGap",
     "CartilageModel",
     "CartilageSeries",
@@ -62,6 +73,27 @@ REGION_NAMES = ("anterior", "superior", "posterior")
 def default_cartilage_law() -> SpringLaw:
     """The default cartilage law: log (Blankevoort 1991), E = 10 MPa, nu = 0.43."""
     return LogLaw(E=CARTILAGE_E, nu=CARTILAGE_NU)
+
+
+CARTILAGE_LAW_NAMES = ("log", "linear", "secant", "tangent", "literal")
+
+
+def cartilage_law(name: str = "log", *, E: float = CARTILAGE_E, nu: float = CARTILAGE_NU,
+                  alpha: float = 1.25) -> SpringLaw:
+    """A cartilage spring law by name: "log" (default), "linear", "secant" (E' eps/(1 - alpha eps)), "tangent"
+    (-(E'/alpha) ln(1 - alpha eps)); "literal" (the paper's K = E'(S/h)/c, c = alpha d/h read literally) raises
+    DegenerateLawError explaining why it has no elastic equilibrium."""
+    if name == "log":
+        return LogLaw(E=E, nu=nu)
+    if name == "linear":
+        return LinearLaw(E=E, nu=nu)
+    if name == "secant":
+        return SecantStiffeningLaw(E=E, nu=nu, alpha=alpha)
+    if name == "tangent":
+        return TangentStiffeningLaw(E=E, nu=nu, alpha=alpha)
+    if name == "literal":
+        return literal_cartilage_law(E, nu, alpha)
+    raise ContactError(f"unknown cartilage law {name!r}; valid: {', '.join(CARTILAGE_LAW_NAMES)}")
 
 
 # --------------------------------------------------------------------------------------------- mesh checks ----
@@ -249,7 +281,10 @@ def _assemble(pts, nrm, area, rim, u, h_a, surface, source) -> CartilageModel:
     if np.median(np.abs(d0)) > 0.2 * R:
         raise MeshError(f"the acetabular and femoral surfaces do not face each other: median gap "
                         f"{np.median(np.abs(d0)) * 1e3:.3g} mm at the concentric position (radius {R * 1e3:.3g} mm)")
-    bed = SpringBed(pts, nrm, area, h_a + ch[:, 0], rim, centre=np.zeros(3), pole=pole)
+    # edge loading means contact at the OUTER rim: free-edge faces far from the pole (not the fossa's edge)
+    ang = np.arccos(np.clip(u @ pole, -1.0, 1.0))
+    outer = rim & (ang >= 0.8 * ang.max())
+    bed = SpringBed(pts, nrm, area, h_a + ch[:, 0], outer, centre=np.zeros(3), pole=pole)
     return CartilageModel(bed, gap, h_a, _regions(u), source)
 
 
@@ -475,16 +510,19 @@ _MODEL_CACHE: dict = {}
 def cartilage_contact_history(forces_in_pelvis_n, *, hip: NaturalHip | None = None, law: SpringLaw | None = None,
                               femoral_law: SpringLaw | None = None, rotations=None, side: str = "r",
                               n_faces: int = 20000, model: CartilageModel | None = None,
-                              progress=None) -> CartilageSeries:
+                              convention: str = "on_head", tol: float = 1e-10, progress=None) -> CartilageSeries:
     """Natural-hip cartilage contact for a motion (``msk simulate --hip natural``).
 
     forces_in_pelvis_n (n_frames, 3) [N]: the hip contact force ON THE FEMORAL HEAD (applied by the pelvis) in the
     pelvis frame (x anterior, y superior, z right); the head is pushed into the socket by its negative.
     rotations: (n_frames, 3, 3) pelvis_from_femur or None; side "r"/"l" (a left hip is mirrored into the hip
     frame). model: a prebuilt CartilageModel (e.g. from load_cartilage) instead of the parametric ``hip``.
+    convention: "on_head" (default, as above) or "into_socket" (the forces already push the head in).
     Results are in the hip frame (for a left hip, z is medial->lateral mirrored: z_pelvis = -z_hip).
     """
     M = pelvis_to_hip_matrix(side)
+    if convention not in ("on_head", "into_socket"):
+        raise LoadError(f"convention must be 'on_head' or 'into_socket', got {convention!r}")
     f = np.asarray(forces_in_pelvis_n, dtype=float)
     if f.ndim != 2 or f.shape[1] != 3:
         raise LoadError(f"forces_in_pelvis_n must have shape (n_frames, 3) [N], got {f.shape}")
@@ -496,4 +534,5 @@ def cartilage_contact_history(forces_in_pelvis_n, *, hip: NaturalHip | None = No
             _MODEL_CACHE[key] = build_natural_cartilage(hip, n_faces=n_faces)
         model = _MODEL_CACHE[key]
     rot = None if rotations is None else np.einsum("ij,njk,kl->nil", M, np.asarray(rotations, dtype=float), M)
-    return solve_cartilage(model, -(f @ M.T), law=law, femoral_law=femoral_law, rotations=rot, progress=progress)
+    push = f @ M.T if convention == "into_socket" else -(f @ M.T)
+    return solve_cartilage(model, push, law=law, femoral_law=femoral_law, rotations=rot, tol=tol, progress=progress)

@@ -83,3 +83,19 @@ def test_refusals():
         layered_law(LogLaw(6e6, 0.43), LogLaw(9e6, 0.43), np.array([1e-3, 2e-3]), np.array([1e-3, 1e-3]))
     with pytest.raises(DegenerateLawError, match="constant pressure"):
         literal_cartilage_law(10e6, 0.43, 1.25)
+
+
+def test_named_cartilage_laws():
+    from contact.cartilage import CARTILAGE_LAW_NAMES, cartilage_law
+
+    d, h = np.array([0.0, 0.3e-3, 1.0e-3]), np.full(3, 3.5e-3)
+    Ep = confined_modulus(10e6, 0.43)
+    for name in CARTILAGE_LAW_NAMES[:-1]:
+        p, k = cartilage_law(name).pressure(d, h)
+        assert p[0] == 0.0 and k[1] == pytest.approx(Ep / h[1], rel=0.6)  # all share the small-strain modulus
+        assert np.all(np.diff(p) > 0)
+    assert cartilage_law("log") == LogLaw(10e6, 0.43)
+    with pytest.raises(DegenerateLawError, match="no elastic equilibrium"):
+        cartilage_law("literal")
+    with pytest.raises(ContactError, match="valid: log"):
+        cartilage_law("hooke")

@@ -145,3 +145,16 @@ def test_bad_input(tmp_path):
     (tmp_path / "junk.stl").write_text("not a mesh")
     with pytest.raises(MeshError):
         load_cartilage(tmp_path / "junk.stl", tmp_path / "junk.stl", units="mm", **kw)
+
+
+def test_rim_flags_mark_the_outer_rim_only():
+    hip = NaturalHip()
+    model = build_natural_cartilage(hip, n_faces=6000)
+    u = model.bed.points / np.linalg.norm(model.bed.points, axis=1)[:, None]
+    psi = np.degrees(np.arccos(u @ hip.socket_pole))
+    assert model.bed.rim.sum() > 50
+    assert psi[model.bed.rim].min() > hip.fossa_deg + hip.fossa_offset_deg + 10.0  # the fossa edge is not a rim
+    tilt = np.radians(-10.0)  # a near-vertical load (10 deg medial) on a dysplastic hip loads its lateral rim
+    dysplastic = build_natural_cartilage(NaturalHip(ce_angle_deg=10.0), n_faces=6000)
+    s = solve_cartilage(dysplastic, np.array([[0.0, 600 * np.cos(tilt), 600 * np.sin(tilt)]])).contact
+    assert s.edge_loading[0] and s.peak_interior[0] <= s.peak_pressure[0]
