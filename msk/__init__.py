@@ -14,8 +14,6 @@ from .joint_reaction import HipReaction, JointReactions, KneeReaction, joint_rea
 from .kinematics import States, states_from_motion
 from .model import ImplantConfig, MskModel, build_model, default_model
 from .motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
-from .muscle_problem import build_muscle_problem
-from .pipeline import SimulationResult, simulate
 from .scaling import SubjectScale
 
 __all__ = [
@@ -50,3 +48,17 @@ __all__ = [
     "SimulationResult",
     "simulate",
 ]
+
+#: Names whose modules import the static-optimisation solver (casadi): loaded on first use, so that
+#: ``import msk`` stays light and does not depend on casadi's shared libraries.
+_LAZY = {"simulate": ".pipeline", "SimulationResult": ".pipeline", "build_muscle_problem": ".muscle_problem"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'msk' has no attribute {name!r}")

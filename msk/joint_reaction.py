@@ -30,7 +30,7 @@ from .inverse_dynamics import ground_reaction_qfrc, set_analysis_state
 from .kinematics import States
 from .model import PELVIS_BODY, MskModel, _subtree
 from .motion import GroundReaction
-from .muscle_problem import muscle_lengths_jacobian
+from .muscle_paths import muscle_lengths_jacobian
 
 __all__ = ["ReactionMap", "ReactionMaps", "HipReaction", "KneeReaction", "JointReactions", "reaction_maps",
            "joint_reactions", "muscle_subtree_directions"]

@@ -20,9 +20,10 @@ import numpy as np
 from .inverse_dynamics import JointLoads, set_analysis_state
 from .kinematics import States
 from .model import MskModel
+from .muscle_paths import muscle_lengths_jacobian
 from .so_problem import MuscleProblem
 
-__all__ = ["MuscleProblem", "build_muscle_problem", "max_isometric_force", "muscle_frame", "muscle_lengths_jacobian"]
+__all__ = ["MuscleProblem", "build_muscle_problem", "max_isometric_force", "muscle_frame"]
 
 
 def max_isometric_force(m: mujoco.MjModel) -> np.ndarray:
@@ -31,13 +32,6 @@ def max_isometric_force(m: mujoco.MjModel) -> np.ndarray:
     auto = f0 < 0
     f0[auto] = m.actuator_gainprm[auto, 3] / m.actuator_acc0[auto]
     return f0
-
-
-def muscle_lengths_jacobian(m: mujoco.MjModel, d: mujoco.MjData) -> np.ndarray:
-    """dL/dq of every muscle-tendon path, dense (nu, nv), for the current ``d`` (after its position stage)."""
-    dense = np.zeros((m.nu, m.nv))
-    mujoco.mju_sparse2dense(dense, d.actuator_moment, d.moment_rownnz, d.moment_rowadr, d.moment_colind)
-    return dense / m.actuator_gear[:, 0:1]  # actuator_moment = gear * dL/dq for a tendon transmission
 
 
 def muscle_frame(m: mujoco.MjModel, d: mujoco.MjData) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
