@@ -132,3 +132,9 @@ def test_history_convention_mirror_and_regions():
     assert np.allclose(r, R, rtol=1e-9)  # on the acetabular surface (zero clearance)
     names, table = right.table()
     assert table.shape == (3, len(names)) and len(set(names)) == len(names)
+    again = cartilage_contact_history(on_head, model=model)
+    assert np.array_equal(again.table()[1], table)  # deterministic, bit for bit
+    import pickle
+
+    back = pickle.loads(pickle.dumps(right))
+    assert np.array_equal(back.contact.pressure, c.pressure) and np.array_equal(back.region_mean, right.region_mean)

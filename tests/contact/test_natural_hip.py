@@ -158,3 +158,48 @@ def test_rim_flags_mark_the_outer_rim_only():
     dysplastic = build_natural_cartilage(NaturalHip(ce_angle_deg=10.0), n_faces=6000)
     s = solve_cartilage(dysplastic, np.array([[0.0, 600 * np.cos(tilt), 600 * np.sin(tilt)]])).contact
     assert s.edge_loading[0] and s.peak_interior[0] <= s.peak_pressure[0]
+
+
+def _ellipsoid_head(n, axes_m):
+    from contact.natural_hip import fibonacci_sphere_mesh
+
+    v, f = fibonacci_sphere_mesh(n)
+    return v * np.asarray(axes_m), f
+
+
+def _rot(axis, deg):
+    a = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    t = np.radians(deg)
+    return np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
+
+
+def test_aspherical_head_rotation_invariance_and_jacobian():
+    """A femoral surface stored rotated by Q0 in the head frame, solved with head orientation Q0^T, is the same
+    physical geometry as the unrotated surface at the neutral pose; and dd/dx matches finite differences."""
+    hip = NaturalHip()
+    av, af = hip.acetabular_mesh(4000)
+    axes = np.array([R - 0.15e-3, R + 0.1e-3, R])  # 0.25 mm out of round
+    ev, ef = _ellipsoid_head(6000, axes)
+    Q0 = _rot([0.3, 0.2, 1.0], 25.0)
+    kw = dict(acetabular_thickness_m=1.75e-3, femoral_thickness_m=1.75e-3, map_n=401)
+    plain = build_cartilage_from_meshes((av, af), (ev, ef), **kw)
+    turned = build_cartilage_from_meshes((av, af), (ev @ Q0.T, ef), **kw)
+    a = solve_cartilage(plain, PUSH).contact
+    b = solve_cartilage(turned, PUSH, rotations=np.stack([Q0.T, Q0.T])).contact
+    assert np.all(a.status == 0) and np.all(b.status == 0)
+    # the two maps sample the same surface on differently placed grids: agreement to the map's resolution
+    assert np.allclose(b.peak_pressure, a.peak_pressure, rtol=5e-3)
+    assert np.allclose(b.contact_area, a.contact_area, rtol=5e-3)
+    assert np.allclose(b.displacement, a.displacement, rtol=0, atol=2e-3 * np.abs(a.displacement).max())
+    x = a.displacement[0]
+    d, jac = turned.gap.overlap(x, Q0.T)
+    on = d > 0
+    e = 1e-9
+    for k in range(3):
+        dx = np.zeros(3)
+        dx[k] = e
+        fd = (turned.gap.overlap(x + dx, Q0.T)[0] - turned.gap.overlap(x - dx, Q0.T)[0]) / (2 * e)
+        # the map is piecewise bilinear: a step that crosses a cell edge (chance ~ 1e-5 per spring) sees a kink
+        ok = np.abs(jac[on, k] - fd[on]) < 1e-6
+        assert ok.mean() > 0.999
