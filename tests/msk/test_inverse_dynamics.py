@@ -111,3 +111,20 @@ def test_reduced_forces_do_virtual_work_of_full_forces(mm):
     mujoco.mj_inverse(mm.analysis_model, d)
     full = d.qfrc_inverse[mm.analysis_index()["dof"]]
     assert loads.generalized_force[0] @ v == pytest.approx(full @ (g @ v), rel=1e-12)
+
+
+def test_residual_moment_is_world_frame_about_the_root_origin(mm):
+    """A ground force F at p with free torque T lowers the residual by F and by (p - o) x F + T (world, o = origin)."""
+    rng = np.random.default_rng(5)
+    st = _myoleg_states(mm, rng, np.array([0.3, 0.1, -0.2]))
+    d = mujoco.MjData(mm.model)
+    d.qpos[:] = st.qpos[0]
+    mujoco.mj_kinematics(mm.model, d)
+    origin = d.xpos[mm.body_id("Full Body")].copy()
+    assert np.abs(d.xmat[mm.body_id("Full Body")].reshape(3, 3) - np.eye(3)).max() > 0.05  # root is rotated
+    f, p, t = np.array([30.0, -50.0, 700.0]), origin + [0.1, -0.05, -0.9], np.array([2.0, -3.0, 5.0])
+    bare = inverse_dynamics(mm, st)
+    loaded = inverse_dynamics(mm, st, (GroundReaction("toes_l", f[None], p[None], t[None]),))
+    np.testing.assert_allclose(bare.residual_force - loaded.residual_force, f[None], rtol=1e-12)
+    np.testing.assert_allclose(bare.residual_moment - loaded.residual_moment, (np.cross(p - origin, f) + t)[None],
+                               rtol=1e-10, atol=1e-9)
