@@ -15,6 +15,7 @@ world-frame translation of the ``Full Body`` origin; ``root_rx, root_ry, root_rz
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import warnings
 from dataclasses import dataclass, field
@@ -44,14 +45,38 @@ KNEE_TRANSLATIONS = ("knee_angle_translation2", "knee_angle_translation1")
 _AXES = ("x", "y", "z")
 
 
+_EMPTY_PREFIX = "Attaching a spec with an empty prefix"
+
+
+@contextlib.contextmanager
+def quiet_empty_prefix_warning():
+    """Silence MyoLeg's one known, harmless warning, in both of the forms MuJoCo emits it.
+
+    myo-sim attaches its torso scaffold with an empty prefix and MuJoCo warns that the spec may not save; we never
+    save the spec to XML. MuJoCo raises it as a Python ``UserWarning`` and also through its C warning handler,
+    which by default prints to stderr and appends to ``MUJOCO_LOG.TXT`` in the user's working folder. Any other
+    C-level warning is passed on as a Python ``RuntimeWarning``.
+    """
+    previous = mujoco.get_mju_user_warning()
+
+    def handler(message: str) -> None:
+        if _EMPTY_PREFIX not in message:
+            warnings.warn(f"MuJoCo: {message}", RuntimeWarning, stacklevel=2)
+
+    mujoco.set_mju_user_warning(handler)
+    try:
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message=_EMPTY_PREFIX)
+            yield
+    finally:
+        mujoco.set_mju_user_warning(previous)
+
+
 def load_myoleg_spec() -> mujoco.MjSpec:
     """MyoLeg's editable spec from the myo-sim package (80 muscles, both legs, rigid torso; ~75 kg)."""
     import myo_sim
 
-    with warnings.catch_warnings():
-        # myo-sim attaches its torso scaffold with an empty prefix and warns that the spec may not save;
-        # we never save the spec to XML, so the warning carries no information here.
-        warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
+    with quiet_empty_prefix_warning():
         return myo_sim.load_spec(MYOLEG_NAME)
 
 
@@ -121,8 +146,7 @@ def _add_reaction_slides(spec: mujoco.MjSpec) -> None:
 def _compile(spec: mujoco.MjSpec, analysis: bool) -> mujoco.MjModel:
     if analysis:
         _add_reaction_slides(spec)
-    with warnings.catch_warnings():
-        warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
+    with quiet_empty_prefix_warning():
         m = spec.compile()
     if analysis:
         # inverse dynamics on the bones only: no constraints (knee equalities, limits, contacts), springs, dampers
