@@ -62,24 +62,34 @@ class SphereSurface:
         return np.full(n, self.radius), np.zeros((3, n)), ch
 
 
-def _map_coords(q1, q2, c):
-    """Map-basis coordinates (rows) -> X, Y (n,) and their Jacobians dX/dqb, dY/dqb as (3, n) each."""
+def _nudge(q1, q2, c):
+    """Points on the axis have any azimuth: nudge them off it so the 0/0 limits below stay finite."""
     s2 = q1 * q1 + q2 * q2
-    tiny = s2 < 1e-24 * (s2 + c * c)  # on the axis: any azimuth; nudge to keep the 0/0 limits finite
-    if np.any(tiny):
-        q1 = np.where(tiny, 1e-12 * np.abs(c), q1)
+    if s2.size and s2.min() < 1e-24 * float((c * c).max()):
+        q1 = np.where(s2 < 1e-24 * (s2 + c * c), 1e-12 * np.abs(c), q1)
         s2 = q1 * q1 + q2 * q2
+    return q1, s2
+
+
+def _map_coords(q1, q2, c):
+    """Map-basis coordinates (rows) -> X, Y, psi (n,) and the factors of the Jacobian used by _map_gradient."""
+    q1, s2 = _nudge(q1, q2, c)
     s = np.sqrt(s2)
-    r2 = s2 + c * c
     psi = np.arctan2(s, c)
     f = psi / s
-    X, Y = f * q1, f * q2
+    return f * q1, f * q2, psi, (q1, q2, c, s2, f)
+
+
+def _map_gradient(dX, dY, parts):
+    """Chain rule: (d rho/dX, d rho/dY) (n,) -> d rho / d qb (3, n) in the map basis."""
+    q1, q2, c, s2, f = parts
+    r2 = s2 + c * c
     cs = c / (s2 * r2)
     fs = f / s2
-    q12 = (cs - fs) * q1 * q2
-    jX = np.array([cs * q1 * q1 + fs * q2 * q2, q12, -q1 / r2])
-    jY = np.array([q12, cs * q2 * q2 + fs * q1 * q1, -q2 / r2])
-    return X, Y, jX, jY, psi
+    a = dX * q1 + dY * q2  # radial-in-plane part
+    b = dX * q2 - dY * q1  # azimuthal part
+    # dX/dqb = cs q1 (q1, q2) + fs q2 (q2, -q1) and likewise for Y; the axial row is -(q1, q2)/r2
+    return np.array([cs * a * q1 + fs * b * q2, cs * a * q2 - fs * b * q1, -a / r2])
 
 
 @dataclass(frozen=True, eq=False)
@@ -168,7 +178,7 @@ class RadialHeightMap:
         if np.any(r <= 0):
             raise MeshError(f"{name}: a vertex sits at the head centre; the surface must surround the centre")
         vb = v @ B.T
-        X, Y, _, _, psi = _map_coords(vb[:, 0], vb[:, 1], vb[:, 2])
+        X, Y, psi, _ = _map_coords(vb[:, 0], vb[:, 1], vb[:, 2])
         xy = np.column_stack([X, Y])
         # star-shapedness: every face must be seen from the centre from the same side
         tri = v[f]
@@ -227,7 +237,7 @@ class RadialHeightMap:
         """Transposed layout (fast): q_t (3,m) -> rho (m,), gradient (3,m), channels (k,m) or None."""
         B = self.basis
         qb = B @ q_t
-        X, Y, jX, jY, psi = _map_coords(qb[0], qb[1], qb[2])
+        X, Y, psi, parts = _map_coords(qb[0], qb[1], qb[2])
         n = self.values.shape[0]
         h = self._h
         fi = (X + self.half_width) / h
@@ -243,7 +253,7 @@ class RadialHeightMap:
         rho = a0 + t * (a1 - a0)
         dX = (a1 - a0) / h
         dY = ((v01 - v00) + t * ((v11 - v10) - (v01 - v00))) / h
-        grad = B.T @ (dX * jX + dY * jY)
+        grad = B.T @ _map_gradient(dX, dY, parts)
         far = psi > self.psi_max
         if np.any(far):
             rho = np.where(far, np.nan, rho)

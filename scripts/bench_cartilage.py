@@ -17,6 +17,7 @@ from typing import TextIO
 import numpy as np
 
 from contact.cartilage import build_natural_cartilage, cartilage_contact_history, load_cartilage
+from contact.hipstress import hipstress_history
 from contact.natural_hip import NaturalHip
 
 
@@ -90,6 +91,12 @@ def run(*, faces: int = 20000, frames: int = 201, stream: TextIO = sys.stdout) -
     _peak_report("imported at peak load", ims, stream)
     dp = np.max(np.abs(ims.contact.peak_pressure - par.contact.peak_pressure) / par.contact.peak_pressure.max())
     print(f"imported vs parametric: max peak-pressure difference {dp * 100:.3f} % of the peak", file=stream)
+    hs = hipstress_history(forces, head_radius_m=hip.head_radius_m, ce_angle_deg=hip.ce_angle_deg,
+                           body_weight_n=750.0)
+    i = int(np.argmax(hs.force))
+    print(f"analytic hip stress (Iglic) at frame {i}: peak {hs.peak[i] * 1e-6:5.2f} MPa, mean {hs.mean[i] * 1e-6:5.2f} "
+          f"MPa, weight-bearing area {hs.area[i] * 1e6:6.1f} mm^2, pole {np.degrees(hs.pole[i]):5.1f} deg, "
+          f"p/W {hs.peak_per_weight[i]:6.0f} m^-2", file=stream)
 
 
 def main(argv: list[str] | None = None) -> int:
