@@ -268,7 +268,7 @@ def _springs(v, f, name):
                         "off); is the head centre right, and is this the articular surface?")
     rv = np.linalg.norm(tri, axis=2).mean(axis=1)
     pts = u * rv[:, None]
-    return pts[keep], normal[keep], area[keep], boundary[keep], u[keep]
+    return pts[keep], normal[keep], area[keep], boundary[keep], u[keep], keep
 
 
 def _assemble(pts, nrm, area, rim, u, h_a, surface, source) -> CartilageModel:
@@ -292,7 +292,7 @@ def build_natural_cartilage(hip: NaturalHip | None = None, *, n_faces: int = 200
     """Springs of a parametric NaturalHip (about n_faces acetabular faces); analytic femoral sphere."""
     hip = NaturalHip() if hip is None else hip
     v, f = hip.acetabular_mesh(n_faces)
-    pts, nrm, area, rim, u = _springs(v, f, "parametric acetabulum")
+    pts, nrm, area, rim, u, _ = _springs(v, f, "parametric acetabulum")
     h_a = hip.acetabular_thickness(u)
     R = hip.head_radius_m
     if hip.uniform_femoral_thickness:
@@ -319,9 +319,10 @@ def build_cartilage_from_meshes(acetabular, femoral, *, acetabular_thickness_m=N
 
     acetabular: acetabular articular surface (normals toward the head); femoral: femoral articular surface (normals
     away from the centre; head frame = hip frame at the neutral pose). Thickness: a float [m], a callable of unit
-    directions, or measured radially to the bone surfaces acetabular_bone / femoral_bone ((vertices, faces)).
+    directions, an array (acetabular: one per face; femoral: one per vertex), or measured radially to the bone
+    surfaces acetabular_bone / femoral_bone ((vertices, faces)).
     """
-    pts, nrm, area, rim, u = _springs(*acetabular, "acetabular surface")
+    pts, nrm, area, rim, u, keep = _springs(*acetabular, "acetabular surface")
     pole = (area[:, None] * u).sum(axis=0)
     fv, ff, _ = check_surface(*femoral, name="femoral surface")
     fu = fv / np.linalg.norm(fv, axis=1)[:, None]
@@ -330,7 +331,10 @@ def build_cartilage_from_meshes(acetabular, femoral, *, acetabular_thickness_m=N
         bmap = RadialHeightMap.from_mesh(bv, bf, pole, n=map_n, inward=True, name="acetabular bone surface")
         h_a = _thick_at(bmap.lookup(pts)[0] - np.linalg.norm(pts, axis=1), u, "acetabular thickness from the bone")
     elif acetabular_thickness_m is not None:
-        h_a = _thick_at(acetabular_thickness_m, u, "acetabular_thickness_m")
+        t = acetabular_thickness_m
+        if not (np.isscalar(t) or callable(t)) and np.shape(t) == keep.shape:
+            t = np.asarray(t, dtype=float)[keep]  # per input face: drop the masked (non-facing) faces
+        h_a = _thick_at(t, u, "acetabular_thickness_m")
     else:
         raise GeometryError("give acetabular_thickness_m or acetabular_bone (thickness is measured to the bone)")
     if femoral_bone is not None:
