@@ -213,7 +213,8 @@ class CartilageModel:
     """Cartilage spring bed ready to solve (hip frame, head centre at the origin).
 
     bed: SpringBed of the acetabular faces (thickness = h_a + h_f at the neutral head orientation); gap: the
-    CartilageGap; acetabular_thickness (n,) [m]; region (n,) int index into REGION_NAMES; source: description.
+    CartilageGap; acetabular_thickness (n,) [m]; region (n,) int index into REGION_NAMES; source: description;
+    vertices (m,3) [m], faces (n,3): the acetabular articular mesh, face i carrying spring i (for drawing).
     """
 
     bed: SpringBed
@@ -221,6 +222,8 @@ class CartilageModel:
     acetabular_thickness: np.ndarray
     region: np.ndarray
     source: str
+    vertices: np.ndarray
+    faces: np.ndarray
 
     @property
     def n_springs(self) -> int:
@@ -271,7 +274,7 @@ def _springs(v, f, name):
     return pts[keep], normal[keep], area[keep], boundary[keep], u[keep], keep
 
 
-def _assemble(pts, nrm, area, rim, u, h_a, surface, source) -> CartilageModel:
+def _assemble(pts, nrm, area, rim, u, h_a, surface, source, mesh) -> CartilageModel:
     pole = (area[:, None] * u).sum(axis=0)
     pole /= np.linalg.norm(pole)
     gap = CartilageGap(pts, nrm, surface)
@@ -285,14 +288,15 @@ def _assemble(pts, nrm, area, rim, u, h_a, surface, source) -> CartilageModel:
     ang = np.arccos(np.clip(u @ pole, -1.0, 1.0))
     outer = rim & (ang >= 0.8 * ang.max())
     bed = SpringBed(pts, nrm, area, h_a + ch[:, 0], outer, centre=np.zeros(3), pole=pole)
-    return CartilageModel(bed, gap, h_a, _regions(u), source)
+    v, f = mesh
+    return CartilageModel(bed, gap, h_a, _regions(u), source, np.asarray(v, dtype=float), np.asarray(f, np.int64))
 
 
 def build_natural_cartilage(hip: NaturalHip | None = None, *, n_faces: int = 20000) -> CartilageModel:
     """Springs of a parametric NaturalHip (about n_faces acetabular faces); analytic femoral sphere."""
     hip = NaturalHip() if hip is None else hip
     v, f = hip.acetabular_mesh(n_faces)
-    pts, nrm, area, rim, u, _ = _springs(v, f, "parametric acetabulum")
+    pts, nrm, area, rim, u, keep = _springs(v, f, "parametric acetabulum")
     h_a = hip.acetabular_thickness(u)
     R = hip.head_radius_m
     if hip.uniform_femoral_thickness:
@@ -301,7 +305,7 @@ def build_natural_cartilage(hip: NaturalHip | None = None, *, n_faces: int = 200
         surface = RadialHeightMap.from_function(lambda d: np.column_stack([np.full(d.shape[0], R),
                                                                            hip.femoral_thickness(d)]),
                                                 hip.socket_pole)
-    return _assemble(pts, nrm, area, rim, u, h_a, surface, f"parametric {hip!r}")
+    return _assemble(pts, nrm, area, rim, u, h_a, surface, f"parametric {hip!r}", (v, f[keep]))
 
 
 def _thick_at(t, u, name):
@@ -349,7 +353,8 @@ def build_cartilage_from_meshes(acetabular, femoral, *, acetabular_thickness_m=N
         raise GeometryError("give femoral_thickness_m or femoral_bone (thickness is measured to the bone)")
     fmap = RadialHeightMap.from_mesh(fv, ff, pole, channels=h_f[:, None], n=map_n, name="femoral surface")
     h_a = np.asarray(h_a, dtype=float)
-    return _assemble(pts, nrm, area, rim, u, h_a, fmap, "meshes")
+    av, af, _ = check_surface(*acetabular, name="acetabular surface")
+    return _assemble(pts, nrm, area, rim, u, h_a, fmap, "meshes", (av, af[keep]))
 
 
 def _read_mesh(path, scale, hip_from_file, centre, name):
@@ -410,7 +415,8 @@ class CartilageSeries:
     acetabular face; contact_fraction = contact area / total acetabular cartilage area); region_* (n_frames, 3)
     for REGION_NAMES: force [N] (sum p A), peak [Pa], area-weighted mean over contacting faces [Pa], contact
     area [m^2]; cop_on_surface (n_frames, 3) [m]: the acetabular surface point in the direction of the resultant
-    contact force (NaN without contact); cartilage_area [m^2]: the contact-ratio denominator."""
+    contact force (NaN without contact); cartilage_area [m^2]: the contact-ratio denominator; vertices (m,3) [m]
+    and faces (n,3): the acetabular mesh in the hip frame, face i carrying pressure[:, i] (for drawing)."""
 
     contact: ContactSeries
     region_force: np.ndarray
@@ -419,6 +425,8 @@ class CartilageSeries:
     region_area: np.ndarray
     cop_on_surface: np.ndarray
     cartilage_area: float
+    vertices: np.ndarray
+    faces: np.ndarray
     region_names: tuple[str, ...] = REGION_NAMES
 
     def table(self) -> tuple[list[str], np.ndarray]:
@@ -505,7 +513,8 @@ def solve_cartilage(model: CartilageModel, push_in_hip_n, *, law: SpringLaw | No
             progress(i, f.shape[0])
     contact = stack_frames(frames, f, model.bed.total_area)
     force, peak, mean, area = regional_split(contact, model)
-    return CartilageSeries(contact, force, peak, mean, area, surface_cop(contact, model), model.bed.total_area)
+    return CartilageSeries(contact, force, peak, mean, area, surface_cop(contact, model), model.bed.total_area,
+                           model.vertices, model.faces)
 
 
 _MODEL_CACHE: dict = {}

@@ -203,3 +203,12 @@ def test_aspherical_head_rotation_invariance_and_jacobian():
         # the map is piecewise bilinear: a step that crosses a cell edge (chance ~ 1e-5 per spring) sees a kink
         ok = np.abs(jac[on, k] - fd[on]) < 1e-6
         assert ok.mean() > 0.999
+
+
+def test_model_mesh_faces_carry_the_springs():
+    model = build_natural_cartilage(NaturalHip(), n_faces=3000)
+    tri = model.vertices[model.faces]
+    c = tri.mean(axis=1)
+    u = model.bed.points / np.linalg.norm(model.bed.points, axis=1)[:, None]
+    assert model.faces.shape[0] == model.n_springs
+    assert np.allclose(c / np.linalg.norm(c, axis=1)[:, None], u, atol=1e-12)
