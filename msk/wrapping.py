@@ -37,7 +37,7 @@ import mujoco
 import numpy as np
 
 __all__ = ["WrapCylinder", "HIP_WRAPS", "add_hip_wrap_surfaces", "wrap_geom_name", "side_site_name",
-           "muscle_lengths_and_moment_arms", "opensim_moment_arms"]
+           "muscle_lengths_and_moment_arms", "opensim_moment_arms", "opensim_lengths"]
 
 PELVIS_BODY = "pelvis"
 _TENDON_ATTRS = ("actfrclimited", "actfrcrange", "armature", "damping", "frictionloss", "group", "info", "limited",
@@ -243,6 +243,20 @@ def muscle_lengths_and_moment_arms(model: mujoco.MjModel, actuators: list[str], 
     return length, ma_fd, ma_mj
 
 
+def _run_child(cmd: list[str], stdin: str | None, timeout: float) -> dict:
+    """Run an OpenSim child script; its result is the JSON on its line starting ``JSON:``."""
+    done = subprocess.run(cmd, input=stdin, capture_output=True, text=True, timeout=timeout)
+    if done.returncode != 0:
+        last = done.stderr.strip().splitlines()[-1:] or [""]
+        if last[0].startswith(("ModuleNotFoundError", "ImportError")):
+            raise ImportError(f"opensim is not importable in {sys.executable}: {last[0]}")
+        raise RuntimeError(f"OpenSim child failed ({done.returncode}): {done.stderr.strip()[-500:]}")
+    line = next((s for s in done.stdout.splitlines() if s.startswith("JSON:")), None)
+    if line is None:
+        raise RuntimeError(f"OpenSim child printed no result: {done.stdout[-300:]}")
+    return json.loads(line[5:])
+
+
 _OPENSIM_CHILD = r"""
 import json, math, sys
 import opensim as osim
@@ -279,15 +293,35 @@ def opensim_moment_arms(osim_path: Path, muscles: list[str], coordinate: str, an
     """
     cmd = [sys.executable, "-c", _OPENSIM_CHILD, str(osim_path), coordinate, ",".join(muscles),
            ",".join(f"{a:.12g}" for a in np.atleast_1d(angles_deg)), json.dumps(dict(fixed_deg or {}))]
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    if done.returncode != 0:
-        if "No module named 'opensim'" in done.stderr or "ImportError" in done.stderr:
-            raise ImportError(f"opensim is not importable in {sys.executable}: {done.stderr.strip()[-300:]}")
-        raise RuntimeError(f"OpenSim child failed ({done.returncode}): {done.stderr.strip()[-500:]}")
-    line = next((s for s in done.stdout.splitlines() if s.startswith("JSON:")), None)
-    if line is None:
-        raise RuntimeError(f"OpenSim child printed no result: {done.stdout[-300:]}")
-    out = json.loads(line[5:])
+    out = _run_child(cmd, None, timeout)
     return {"version": out["version"], "command": ["python", "-c", "<msk.wrapping._OPENSIM_CHILD>", *cmd[3:]],
             "moment_arm": {k: np.array(v) for k, v in out["moment_arm"].items()},
             "length": {k: np.array(v) for k, v in out["length"].items()}}
+
+
+_OPENSIM_LENGTHS_CHILD = r"""
+import json, math, sys
+import opensim as osim
+request = json.load(sys.stdin)
+osim.Logger.setLevelString("error")
+model = osim.Model(request["path"])
+state = model.initSystem()
+coords, muscles = model.getCoordinateSet(), [model.getMuscles().get(n) for n in request["muscles"]]
+rows = []
+for pose in request["poses"]:
+    for name, value_deg in pose.items():
+        coords.get(name).setValue(state, math.radians(value_deg), False)
+    model.realizePosition(state)
+    rows.append([m.getLength(state) for m in muscles])
+print("JSON:" + json.dumps({"version": osim.GetVersionAndDate(), "length": rows}))
+"""
+
+
+def opensim_lengths(osim_path: Path, muscles: list[str], poses_deg: list[dict[str, float]], *,
+                    timeout: float = 600.0) -> tuple[np.ndarray, str]:
+    """OpenSim musculotendon lengths [m], shape (n_poses, n_muscles), at poses given as {coordinate: deg} (unnamed
+    coordinates keep the previous pose's value, then their defaults), in a child process; returns (lengths, version).
+    """
+    request = json.dumps({"path": str(osim_path), "muscles": list(muscles), "poses": list(poses_deg)})
+    out = _run_child([sys.executable, "-c", _OPENSIM_LENGTHS_CHILD], request, timeout)
+    return np.array(out["length"], dtype=float).reshape(len(poses_deg), len(muscles)), out["version"]
