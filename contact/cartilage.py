@@ -318,13 +318,16 @@ def _thick_at(t, u, name):
 
 
 def build_cartilage_from_meshes(acetabular, femoral, *, acetabular_thickness_m=None, femoral_thickness_m=None,
-                                acetabular_bone=None, femoral_bone=None, map_n: int = 601) -> CartilageModel:
+                                acetabular_bone=None, femoral_bone=None, map_n: int = 601,
+                                map_psi_max_deg: float = 150.0) -> CartilageModel:
     """Springs from triangulated surfaces given as (vertices [m], faces) in the hip frame, head centre at the origin.
 
     acetabular: acetabular articular surface (normals toward the head); femoral: femoral articular surface (normals
     away from the centre; head frame = hip frame at the neutral pose). Thickness: a float [m], a callable of unit
     directions, an array (acetabular: one per face; femoral: one per vertex), or measured radially to the bone
-    surfaces acetabular_bone / femoral_bone ((vertices, faces)).
+    surfaces acetabular_bone / femoral_bone ((vertices, faces)). The femoral height map (map_n x map_n nodes) is
+    centred on the acetabular pole and reaches map_psi_max_deg from it: head rotations that make springs look
+    further (deep flexion with a closed head mesh) raise MeshError; raise it up to 170 deg if needed.
     """
     pts, nrm, area, rim, u, keep = _springs(*acetabular, "acetabular surface")
     pole = (area[:, None] * u).sum(axis=0)
@@ -351,7 +354,8 @@ def build_cartilage_from_meshes(acetabular, femoral, *, acetabular_thickness_m=N
         h_f = _thick_at(femoral_thickness_m, fu, "femoral_thickness_m")
     else:
         raise GeometryError("give femoral_thickness_m or femoral_bone (thickness is measured to the bone)")
-    fmap = RadialHeightMap.from_mesh(fv, ff, pole, channels=h_f[:, None], n=map_n, name="femoral surface")
+    fmap = RadialHeightMap.from_mesh(fv, ff, pole, channels=h_f[:, None], n=map_n, psi_max_deg=map_psi_max_deg,
+                                     name="femoral surface")
     h_a = np.asarray(h_a, dtype=float)
     av, af, _ = check_surface(*acetabular, name="acetabular surface")
     return _assemble(pts, nrm, area, rim, u, h_a, fmap, "meshes", (av, af[keep]))
@@ -376,7 +380,7 @@ def _read_mesh(path, scale, hip_from_file, centre, name):
 
 def load_cartilage(acetabular_path, femoral_path, *, units: str, head_centre=None, hip_from_file=None,
                    acetabular_thickness_m=None, femoral_thickness_m=None, acetabular_bone_path=None,
-                   femoral_bone_path=None, map_n: int = 601) -> CartilageModel:
+                   femoral_bone_path=None, map_n: int = 601, map_psi_max_deg: float = 150.0) -> CartilageModel:
     """Subject-specific cartilage from STL/PLY/OBJ files (anything trimesh reads).
 
     units: "m" or "mm" (file coordinates); hip_from_file: optional (4,4) transform into the hip frame (translation
@@ -404,7 +408,7 @@ def load_cartilage(acetabular_path, femoral_path, *, units: str, head_centre=Non
                                                            "femoral bone surface")
     model = build_cartilage_from_meshes(ace, fem, acetabular_thickness_m=acetabular_thickness_m,
                                         femoral_thickness_m=femoral_thickness_m, acetabular_bone=ab,
-                                        femoral_bone=fb, map_n=map_n)
+                                        femoral_bone=fb, map_n=map_n, map_psi_max_deg=map_psi_max_deg)
     return replace(model, source=f"files {acetabular_path}, {femoral_path}")
 
 
