@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import sys
 import time as time_module
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
@@ -356,7 +357,7 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
         write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
         contact = ("liner", liner)
     elif args.liner and args.hip == "natural":
-        series, contact = _natural_hip(args, result, summary, out, time)
+        series, contact = _natural_hip(args, model, result, summary, out, time)
 
     if args.replay or args.spawn or args.connect:
         t0 = time_module.perf_counter()
@@ -374,28 +375,82 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     return summary
 
 
-def _natural_hip(args, result, summary, out, time):
+def pelvis_from_femur(model, qpos: np.ndarray, side: str) -> np.ndarray:
+    """(n, 3, 3) orientation of the femur body in the pelvis body frame for each row of ``qpos``."""
+    import mujoco
+
+    m = model.model
+    data = mujoco.MjData(m)
+    ip, ifem = model.body_id("pelvis"), model.body_id(f"femur_{side}")
+    out = np.empty((len(qpos), 3, 3))
+    for k, q in enumerate(qpos):
+        data.qpos[:] = q
+        mujoco.mj_kinematics(m, data)
+        out[k] = data.xmat[ip].reshape(3, 3).T @ data.xmat[ifem].reshape(3, 3)
+    return out
+
+
+def _natural_hip(args, model, result, summary, out, time):
     from contact.cartilage import cartilage_contact_history
     from contact.hipstress import hipstress_history
+    from contact.natural_hip import NaturalHip
 
+    hip_geometry = NaturalHip(head_radius_m=args.femoral_head_radius_mm * 1e-3, ce_angle_deg=args.ce_deg)
     bar = TqdmProgress("cartilage contact", enabled=not getattr(args, "quiet", False))
     t0 = time_module.perf_counter()
     hip = result.hip
-    series, natural = cartilage_contact_history(hip.force_pelvis, side=args.side, progress=bar, return_hip=True)
+    rotations = pelvis_from_femur(model, result.states.qpos, args.side)
+    cartilage = cartilage_contact_history(hip.force_pelvis, hip=hip_geometry, rotations=rotations, side=args.side,
+                                          progress=bar)
     bar.close()
     seconds = time_module.perf_counter() - t0
+    series = cartilage.contact
     k = int(np.argmax(series.peak_pressure))
-    analytic = hipstress_history(hip.force_pelvis, side=args.side, body_weight_n=result.body_weight)
+    analytic = hipstress_history(hip.force_pelvis, head_radius_m=hip_geometry.head_radius_m,
+                                 ce_angle_deg=args.ce_deg, side=args.side, body_weight_n=result.body_weight)
+    valid = np.asarray(analytic.valid, dtype=bool)
     summary.update({
         "cartilage_peak_pressure_mpa": float(series.peak_pressure[k] * 1e-6),
         "cartilage_peak_time_s": float(time[k]),
         "cartilage_mean_pressure_mpa_at_peak": float(series.mean_pressure[k] * 1e-6),
-        "cartilage_contact_area_ratio_pct_at_peak": float(series.contact_fraction[k] * 100.0),
+        "cartilage_contact_area_ratio_pct_at_peak": float(series.contact_area[k] / cartilage.cartilage_area * 100.0),
+        "cartilage_failed_frames": [int(i) for i in np.flatnonzero(series.status == 2)],
         "cartilage_seconds_per_frame": float(seconds / max(series.n_frames, 1)),
-        "hipstress_peak_pressure_mpa": float(np.nanmax(analytic.peak) * 1e-6),
+        "hipstress_peak_pressure_mpa": float(np.max(analytic.peak[valid]) * 1e-6) if valid.any() else None,
+        "hipstress_invalid_frames": int(np.count_nonzero(~valid)),
+        "natural_hip": {"head_radius_mm": args.femoral_head_radius_mm, "ce_angle_deg": args.ce_deg},
     })
-    write_contact_outputs(out, "cartilage_contact", time, series, title="Cartilage contact (natural hip)")
-    return series, ("cartilage", natural)
+    names, values = cartilage.table()
+    from .record.plots import plot_contact
+    from .record.tables import write_csv, write_sto
+
+    write_csv(out / "cartilage_contact.csv", time, names, values)
+    write_sto(out / "cartilage_contact.sto", time, names, values, name="cartilage_contact")
+    plot_contact(out / "cartilage_contact.png", _cycle_percent(time), series.peak_pressure * 1e-6,
+                 series.mean_pressure * 1e-6, series.contact_area / cartilage.cartilage_area * 100.0,
+                 title="Cartilage contact (natural hip)", area_label="contact area [% of acetabular cartilage]")
+    hs_names, hs_values = analytic.table()
+    write_csv(out / "hipstress.csv", time, hs_names, hs_values)
+    return series, ("cartilage", _CartilageSurface.of(cartilage, args.side))
+
+
+@dataclass(frozen=True)
+class _CartilageSurface:
+    """The acetabular cartilage mesh placed in the pelvis frame for the replay (a left hip is un-mirrored)."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    pelvis_from_bearing: np.ndarray
+    bearing: None = None
+
+    @classmethod
+    def of(cls, cartilage, side: str):
+        v = np.asarray(cartilage.vertices, dtype=float)
+        f = np.asarray(cartilage.faces)
+        if side == "l":  # hip frame z = -pelvis z: mirror back and keep the winding outward-consistent
+            v = v * np.array([1.0, 1.0, -1.0])
+            f = f[:, ::-1]
+        return cls(v, f, np.eye(3))
 
 
 def _print_cartilage(stream: TextIO, s: dict) -> None:

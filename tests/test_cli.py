@@ -146,3 +146,25 @@ def test_interrupted_run_leaves_no_partial_files(tmp_path, monkeypatch, referenc
     names = sorted(p.name for p in out.iterdir())
     assert "replay.rrd" not in names and "summary.json" not in names
     assert not [n for n in names if "part" in n], names
+
+
+def test_natural_hip_run_reports_cartilage_and_analytic_model(tmp_path, reference_dir):
+    r = reference_dir / "subject01_walk"
+    out = tmp_path / "out"
+    args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
+            "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
+            "--time-range", "1.2", "1.35", "--out", str(out), "--quiet", "--hip", "natural", "--no-replay"]
+    with pytest.warns(UserWarning, match="dropped"):
+        assert main(args) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    table = read_csv(out / "cartilage_contact.csv")
+    peak = table.values[:, table.names.index("peak_pressure_mpa")]
+    assert summary["cartilage_peak_pressure_mpa"] == pytest.approx(peak.max(), rel=1e-12)
+    assert summary["cartilage_failed_frames"] == []
+    assert 0 < summary["cartilage_contact_area_ratio_pct_at_peak"] <= 100
+    # the cartilage carried the hip force: |solved load| == |hip force| frame by frame
+    hip = read_csv(out / "hip_contact.csv")
+    cols = [table.names.index(c) for c in ("force_x_n", "force_y_n", "force_z_n")]
+    np.testing.assert_allclose(np.linalg.norm(table.values[:, cols], axis=1),
+                               hip.values[:, hip.names.index("hip_r_force_magnitude")], rtol=1e-10)
+    assert summary["hipstress_peak_pressure_mpa"] > 0
