@@ -336,9 +336,9 @@ def solve_frame(
             noise = 1e-13 * (abs(st.energy) + fmag * np.linalg.norm(st.x) + 1e-30)
             if tr.strain >= 1.0:  # the head would pass through the layer: infeasible, shorten the step
                 pass
-            elif tr.energy <= st.energy - 1e-4 * alpha * slope or (
-                abs(tr.energy - st.energy) <= noise and tr.rn < st.rn
-            ):
+            elif (tr.energy <= st.energy - 1e-4 * alpha * slope
+                  or (abs(tr.energy - st.energy) <= noise and tr.rn < st.rn)
+                  or tr.rn <= tol * fmag):  # already balanced: energy differences are rounding here
                 accepted = True
                 break
             alpha *= 0.5

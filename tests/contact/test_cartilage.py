@@ -35,10 +35,9 @@ def test_dea_reproduces_analytic_hip_stress(beds, ce):
     tr = np.radians([5.0, 15.0, 25.0])
     F = 1875.0
     push = F * np.column_stack([np.zeros(3), np.cos(tr), -np.sin(tr)])  # superior, tilted medially by theta_R
-    # tol 1e-8: with springs this stiff the energy's rounding (~1e-15 J) stops the shared line search near 2e-9
-    s = solve_cartilage(model, push, law=LinearLaw(E=1e9, nu=0.43), tol=1e-8).contact
+    s = solve_cartilage(model, push, law=LinearLaw(E=1e9, nu=0.43)).contact
     a = hip_stress(np.full(3, F), tr, R, np.radians(ce))
-    assert np.all(s.status == 0) and np.all(s.residual < 1e-8)
+    assert np.all(s.status == 0) and np.all(s.residual < 1e-10)
     pole = np.arctan2(s.displacement[:, 2], s.displacement[:, 1])  # linear springs: p ~ x.u peaks along x
     assert np.all(np.abs(pole - a.pole) <= 0.02 * np.maximum(np.abs(a.pole), np.radians(10.0)))
     assert np.allclose(s.peak_pressure, a.peak, rtol=0.02)
