@@ -1,13 +1,14 @@
-"""Hip wrap surfaces restored on MyoLeg: gluteus maximus 1-2 and psoas wrap around the pelvis as in OpenSim.
+"""Hip wrap surfaces restored on MyoLeg: gluteus maximus 1-2, psoas and iliacus wrap around the pelvis as in OpenSim.
 
 MyoLeg (myo-sim 0.2.4) keeps the Rajagopal 2016 wrap geoms ``Gmax1_at_pelvis_wrap_*``, ``Gmax2_at_pelvis_wrap_*``
 and ``PS_at_brim_wrap_*`` but leaves them out of the tendon paths (commented out in its ``myolegs_tendon.xml``; its
-README: "removed ... to prevent wrapping path jumping"), and it turned ``PS_at_brim`` into a sphere. Without them the
-straight glmax1 path cuts through the buttock in deep flexion (moment arm about -9 mm at 90 deg hip flexion, OpenSim
--31 mm). :func:`add_hip_wrap_surfaces` adds the project's own cylinders (data below, copied from the Rajagopal 2016
-``WrapObjectSet`` of the pelvis; the RajagopalLaiUhlrich2023 variant has identical values for these three), one
-side site per constrained quadrant, and inserts them into the tendons between the last pelvis and the first femur
-site (OpenSim's wrap range: all segments, resp. points 2-3, and only that segment moves relative to the pelvis).
+README: "removed ... to prevent wrapping path jumping"), and it turned ``PS_at_brim`` and iliacus' ``IL_at_brim``
+into spheres. Without them the straight glmax1 path cuts through the buttock in deep flexion (moment arm about
+-9 mm at 90 deg hip flexion, OpenSim -31 mm). :func:`add_hip_wrap_surfaces` adds the project's own cylinders (data
+below, copied from the Rajagopal 2016 ``WrapObjectSet`` of the pelvis; RajagopalLaiUhlrich2023 has the same values
+for these four), a side site where needed, and inserts them into the tendons between the last pelvis and the first
+femur site, replacing MyoLeg's iliacus sphere (OpenSim's wrap ranges: all segments for glmax, points 2-3 for
+psoas and iliacus; only the pelvis-to-femur segment moves relative to the pelvis).
 
 MuJoCo's cylinder is the OpenSim WrapCylinder itself (same local z axis, same radius), except that MuJoCo treats it
 as infinitely long; OpenSim's quadrant ``-x`` is a side site outside the cylinder in that local half plane: both
@@ -37,7 +38,7 @@ import mujoco
 import numpy as np
 
 __all__ = ["WrapCylinder", "HIP_WRAPS", "add_hip_wrap_surfaces", "wrap_geom_name", "side_site_name",
-           "muscle_lengths_and_moment_arms", "opensim_moment_arms", "opensim_lengths"]
+           "muscle_lengths", "muscle_lengths_and_moment_arms", "opensim_moment_arms", "opensim_lengths"]
 
 PELVIS_BODY = "pelvis"
 _TENDON_ATTRS = ("actfrclimited", "actfrcrange", "armature", "damping", "frictionloss", "group", "info", "limited",
@@ -59,6 +60,8 @@ class WrapCylinder:
     the one whose chord midpoint points most towards the side site; when one end point is just outside the circle
     the long candidate's chord passes near the centre and its direction is arbitrary, so the angle is chosen
     where that never happens in the checked postures (see :data:`HIP_WRAPS`).
+    replaces: base name of a MyoLeg wrap geom (``"IL_at_brim_wrap"`` -> ``IL_at_brim_wrap_r``) taken out of the
+    muscles' paths when present, or None.
     """
 
     name: str
@@ -70,6 +73,7 @@ class WrapCylinder:
     muscles: tuple[str, ...]
     after_site: str
     side_angle_deg: float | None
+    replaces: str | None = None
 
     def quat(self, side: str) -> np.ndarray:
         """Unit quaternion (w, x, y, z) of the cylinder frame in the pelvis frame for ``side`` ("r" or "l")."""
@@ -106,7 +110,8 @@ class WrapCylinder:
 #: in 200..250 deg; straight on -x (180 deg) MuJoCo takes the long way round (+90..140 mm) in 55 postures where the
 #: insertion has just left the cylinder, and with no side site it misses OpenSim's forced wraps (up to 37 mm). psoas
 #: has no side site: OpenSim's -y constraint never changes its path on that grid (0.013 mm), while a side site on -y
-#: selects the long way round in standing.
+#: selects the long way round in standing. iliacus: MyoLeg replaced OpenSim's cylinder by a sphere (up to 5 mm from
+#: OpenSim's length on the grid); the cylinder without a side site matches OpenSim within 0.02 mm and is as smooth.
 HIP_WRAPS = (
     WrapCylinder("Gmax1_at_pelvis", (-0.077, -0.099, 0.061), (-0.6, 0.45, 0.0), 0.04, 0.15, "-x",
                  ("glmax1",), "-P2", 225.0),
@@ -114,6 +119,8 @@ HIP_WRAPS = (
                  ("glmax2",), "-P2", None),
     WrapCylinder("PS_at_brim", (-0.074, -0.060, 0.0656), (-0.25, -0.27, 0.1), 0.05, 0.10, "-y",
                  ("psoas",), "-P2", None),
+    WrapCylinder("IL_at_brim", (-0.071, -0.065, 0.0756), (-0.32, -0.24, 0.9), 0.0549, 0.10, "-y",
+                 ("iliacus",), "-P2", None, replaces="IL_at_brim_wrap"),
 )
 
 
@@ -163,8 +170,10 @@ def _replace_tendon(spec: mujoco.MjSpec, name: str, entries: list[tuple]) -> Non
             raise ValueError(f"tendon {name!r}: cannot copy wrap type {wtype}")
 
 
-def add_hip_wrap_surfaces(spec: mujoco.MjSpec, *, sides: tuple[str, ...] = ("r", "l")) -> None:
-    """Add the :data:`HIP_WRAPS` cylinders to the MyoLeg ``spec`` (in place) and route glmax1/2 and psoas over them.
+def add_hip_wrap_surfaces(spec: mujoco.MjSpec, *, sides: tuple[str, ...] = ("r", "l"),
+                          muscles: tuple[str, ...] = ("glmax1", "glmax2", "psoas", "iliacus")) -> None:
+    """Add the :data:`HIP_WRAPS` cylinders of ``muscles`` to the MyoLeg ``spec`` (in place) and route the muscles
+    over them (iliacus: OpenSim's cylinder instead of MyoLeg's sphere).
 
     Keeps every muscle's original length range: the unmodified spec is compiled first, its ``actuator_lengthrange``
     is written into each actuator's ``lengthrange`` and the compiler's length-range computation is switched off
@@ -174,6 +183,11 @@ def add_hip_wrap_surfaces(spec: mujoco.MjSpec, *, sides: tuple[str, ...] = ("r",
     for side in sides:
         if side not in ("r", "l"):
             raise ValueError(f"side must be 'r' or 'l', got {side!r}")
+    known = [m for w in HIP_WRAPS for m in w.muscles]
+    for muscle in muscles:
+        if muscle not in known:
+            raise ValueError(f"no hip wrap for muscle {muscle!r}; known: {known}")
+    wraps = [w for w in HIP_WRAPS if set(w.muscles) & set(muscles)]
     original = _compile(spec)
     lengthrange = {original.actuator(i).name: np.array(original.actuator_lengthrange[i], dtype=float)
                    for i in range(original.nu)}
@@ -181,7 +195,7 @@ def add_hip_wrap_surfaces(spec: mujoco.MjSpec, *, sides: tuple[str, ...] = ("r",
     if pelvis is None:
         raise KeyError(f"MyoLeg spec has no body {PELVIS_BODY!r}")
     for side in sides:
-        for wrap in HIP_WRAPS:
+        for wrap in wraps:
             pelvis.add_geom(name=wrap_geom_name(wrap, side), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
                             size=[wrap.radius, wrap.length / 2.0, 0.0], pos=wrap.centre(side), quat=wrap.quat(side),
                             contype=0, conaffinity=0, group=3, mass=0.0, density=0.0, rgba=[0.3, 0.5, 0.9, 0.3])
@@ -190,11 +204,13 @@ def add_hip_wrap_surfaces(spec: mujoco.MjSpec, *, sides: tuple[str, ...] = ("r",
             if side_pos is not None:
                 side_name = side_site_name(wrap, side)
                 pelvis.add_site(name=side_name, pos=side_pos, size=[0.002, 0, 0], group=3)
-            for muscle in wrap.muscles:
+            for muscle in (m for m in wrap.muscles if m in muscles):
                 tendon, after = f"{muscle}_{side}_tendon", f"{muscle}{wrap.after_site}_{side}"
                 if spec.tendon(tendon) is None:
                     raise KeyError(f"MyoLeg spec has no tendon {tendon!r}")
                 entries = _path_entries(spec.tendon(tendon))
+                if wrap.replaces is not None:
+                    entries = [e for e in entries if e[1] != f"{wrap.replaces}_{side}"]
                 k = [e[1] for e in entries].index(after) if after in [e[1] for e in entries] else -1
                 if k < 0 or entries[k][0] != mujoco.mjtWrap.mjWRAP_SITE or k + 1 >= len(entries):
                     raise KeyError(f"tendon {tendon!r} has no inner site {after!r} to insert {wrap.name} after")
@@ -241,6 +257,36 @@ def muscle_lengths_and_moment_arms(model: mujoco.MjModel, actuators: list[str], 
                                 data.moment_colind)
         ma_mj[k] = -dense[ids, dadr]
     return length, ma_fd, ma_mj
+
+
+def muscle_lengths(model: mujoco.MjModel, actuators: list[str], joint_values: dict[str, np.ndarray]) -> np.ndarray:
+    """Actuator lengths [m], shape (n_poses, n_actuators), with the named 1-dof joints at ``joint_values`` [rad or
+    m] (equal-length arrays, one entry per pose) and every other dof at qpos0 (position stage only)."""
+    data = mujoco.MjData(model)
+    ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, a) for a in actuators]
+    if min(ids, default=0) < 0:
+        raise KeyError(f"unknown actuator(s): {[a for a, i in zip(actuators, ids) if i < 0]}")
+    adr = {}
+    for name in joint_values:
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if j < 0:
+            raise KeyError(f"model has no joint {name!r}")
+        adr[name] = model.jnt_qposadr[j]
+    values = {k: np.atleast_1d(np.asarray(v, dtype=float)) for k, v in joint_values.items()}
+    n = {v.size for v in values.values()}
+    if len(n) != 1:
+        raise ValueError(f"joint_values arrays differ in length: { {k: v.size for k, v in values.items()} }")
+    out = np.zeros((n.pop(), len(ids)))
+    for k in range(out.shape[0]):
+        data.qpos[:] = model.qpos0
+        for name, v in values.items():
+            data.qpos[adr[name]] = v[k]
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)
+        mujoco.mj_tendon(model, data)
+        mujoco.mj_transmission(model, data)
+        out[k] = data.actuator_length[ids]
+    return out
 
 
 def _run_child(cmd: list[str], stdin: str | None, timeout: float) -> dict:

@@ -23,6 +23,7 @@ from msk.model import load_myoleg_spec
 from msk.wrapping import (
     _compile,
     add_hip_wrap_surfaces,
+    muscle_lengths,
     muscle_lengths_and_moment_arms,
     opensim_lengths,
     opensim_moment_arms,
@@ -58,47 +59,36 @@ def _table(models, osim: Path | None, side: str, deg: np.ndarray) -> None:
             print(row)
 
 
+def posture_grid(side: str, add_step_deg: float = 5.0, rot_step_deg: float = 5.0) -> list[dict[str, float]]:
+    """Hip postures [deg]: flexion -30..120 by 1 x adduction -20..20 x rotation -30..30."""
+    flex = np.arange(-30.0, 121.0, 1.0)
+    add = np.arange(-20.0, 20.0 + 1e-9, add_step_deg)
+    rot = np.arange(-30.0, 30.0 + 1e-9, rot_step_deg)
+    return [{f"hip_flexion_{side}": f, f"hip_adduction_{side}": a, f"hip_rotation_{side}": r}
+            for a, r, f in itertools.product(add, rot, flex)]
+
+
 def _grid(models, osim: Path, side: str) -> None:
-    names = [f"{m}_{side}" for m in MUSCLES[:4]]
-    flex, add, rot = np.arange(-30.0, 121.0, 1.0), np.arange(-20.0, 21.0, 5.0), np.arange(-30.0, 31.0, 5.0)
-    poses = [{f"hip_flexion_{side}": f, f"hip_adduction_{side}": a, f"hip_rotation_{side}": r}
-             for a, r, f in itertools.product(add, rot, flex)]
+    names = [f"{m}_{side}" for m in MUSCLES]
+    poses = posture_grid(side)
     try:
         lo, version = opensim_lengths(osim, names, poses)
     except ImportError as e:
         print(f"(no grid: {e})")
         return
-    shape = (add.size, rot.size, flex.size, len(names))
-    lo = lo.reshape(shape)
+    n_flex = 151
     print(f"\nPath lengths over {len(poses)} hip postures (flexion -30..120 by 1, adduction -20..20 and rotation "
-          f"-30..30 by 5 deg), OpenSim {version}:")
+          f"-30..30 by 5 deg), OpenSim {version}; [mm]:")
     print(f"{'model':>9} " + " ".join(f"{n:>22}" for n in names))
     print(f"{'':>9} " + " ".join(f"{'max|L-L_os|  max dL/deg':>22}" for _ in names))
+    joint_values = {k: np.radians([p[k] for p in poses]) for k in poses[0]}
     for key, model in models.items():
-        lengths = np.zeros(shape)
-        for ia, ir in itertools.product(range(add.size), range(rot.size)):
-            for k, f in enumerate(flex):
-                lengths[ia, ir, k] = _lengths_at(model, names, side, f, add[ia], rot[ir])
-        err = np.abs(lengths - lo).max(axis=(0, 1, 2)) * 1e3
-        step = np.abs(np.diff(lengths, axis=2)).max(axis=(0, 1, 2)) * 1e3
+        lengths = muscle_lengths(model, names, joint_values)
+        err = np.abs(lengths - lo).max(axis=0) * 1e3
+        step = np.abs(np.diff(lengths.reshape(-1, n_flex, len(names)), axis=1)).max(axis=(0, 1)) * 1e3
         print(f"{key:>9} " + " ".join(f"{e:10.2f} {s:11.2f}" for e, s in zip(err, step)))
-    step = np.abs(np.diff(lo, axis=2)).max(axis=(0, 1, 2)) * 1e3
+    step = np.abs(np.diff(lo.reshape(-1, n_flex, len(names)), axis=1)).max(axis=(0, 1)) * 1e3
     print(f"{'OpenSim':>9} " + " ".join(f"{'':>10} {s:11.2f}" for s in step))
-
-
-def _lengths_at(model, names, side, flex_deg, add_deg, rot_deg) -> np.ndarray:
-    import mujoco
-
-    data = _lengths_at.__dict__.setdefault(id(model), mujoco.MjData(model))
-    data.qpos[:] = model.qpos0
-    for joint, value in ((f"hip_flexion_{side}", flex_deg), (f"hip_adduction_{side}", add_deg),
-                         (f"hip_rotation_{side}", rot_deg)):
-        data.qpos[model.jnt_qposadr[model.joint(joint).id]] = np.radians(value)
-    mujoco.mj_kinematics(model, data)
-    mujoco.mj_comPos(model, data)
-    mujoco.mj_tendon(model, data)
-    mujoco.mj_transmission(model, data)
-    return np.array([data.actuator_length[model.actuator(n).id] for n in names])
 
 
 def main(argv: list[str] | None = None) -> int:

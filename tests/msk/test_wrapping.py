@@ -15,13 +15,15 @@ from msk.wrapping import (
     _compile,
     _path_entries,
     add_hip_wrap_surfaces,
+    muscle_lengths,
     muscle_lengths_and_moment_arms,
+    opensim_lengths,
     opensim_moment_arms,
     side_site_name,
     wrap_geom_name,
 )
 
-CHECKED = ("glmax1", "glmax2", "glmax3", "psoas")
+CHECKED = ("glmax1", "glmax2", "glmax3", "psoas", "iliacus")
 
 
 @pytest.fixture(scope="module")
@@ -94,6 +96,9 @@ def test_geoms_sites_and_paths(models):
             for muscle in w.muscles:
                 before = _path_entries(original_spec.tendon(f"{muscle}_{side}_tendon"))
                 after = _path_entries(spec.tendon(f"{muscle}_{side}_tendon"))
+                if w.replaces is not None:  # MyoLeg's own surface for this muscle is taken out
+                    assert f"{w.replaces}_{side}" in [e[1] for e in before]
+                    before = [e for e in before if e[1] != f"{w.replaces}_{side}"]
                 k = [e[1] for e in before].index(f"{muscle}{w.after_site}_{side}") + 1
                 side_name = side_site_name(w, side) if w.side_angle_deg is not None else ""
                 inserted = (mujoco.mjtWrap.mjWRAP_CYLINDER, g.name, side_name, 0.0, 0.0)
@@ -144,7 +149,9 @@ def test_paths_continuous_and_symmetric_in_flexion(models):
         # the path (wrap switching side or on/off) would show up as a much larger residual
         residual = np.diff(length, axis=0) + 0.5 * (ma[1:] + ma[:-1]) * np.diff(q)[:, None]
         assert np.abs(residual).max() < 1e-5
-        assert np.abs(np.diff(ma, axis=0)).max() < 1.5e-3  # a side flip changes the moment arm by centimetres
+        # moment arms continuous: second differences stay below 0.5 mm (largest 0.25 mm, the kink where glmax1's wrap
+        # engages; MyoLeg's own glmax3 wrap 0.23 mm); a wrap switching side moves the moment arm by centimetres
+        assert np.abs(np.diff(ma, 2, axis=0)).max() < 5e-4
         out[side] = length, ma
     np.testing.assert_allclose(out["l"][0], out["r"][0], rtol=0, atol=1e-9)
     np.testing.assert_allclose(out["l"][1], out["r"][1], rtol=0, atol=1e-9)
@@ -160,9 +167,24 @@ def test_glmax_wraps_inactive_upright(models):
             np.testing.assert_allclose(y, x, rtol=0, atol=1e-12)
 
 
-def test_bad_side_is_refused():
+def test_bad_arguments_are_refused():
     with pytest.raises(ValueError, match="side"):
         add_hip_wrap_surfaces(mujoco.MjSpec(), sides=("x",))
+    with pytest.raises(ValueError, match="glmax3"):
+        add_hip_wrap_surfaces(mujoco.MjSpec(), muscles=("glmax3",))
+
+
+def test_muscle_selection_changes_only_those_paths(models):
+    _, original, _, _ = models
+    spec = load_myoleg_spec()
+    add_hip_wrap_surfaces(spec, sides=("r",), muscles=("glmax1",))
+    model = _compile(spec)
+    names = [original.actuator(i).name for i in range(original.nu)]
+    q = {"hip_flexion_r": np.radians([0.0, 90.0]), "hip_flexion_l": np.radians([0.0, 90.0])}
+    a, b = muscle_lengths(original, names, q), muscle_lengths(model, names, q)
+    changed = [n for k, n in enumerate(names) if np.abs(a[:, k] - b[:, k]).max() > 0]
+    assert changed == ["glmax1_r"]
+    np.testing.assert_array_equal(model.actuator_lengthrange, original.actuator_lengthrange)
 
 
 @pytest.mark.reference
@@ -194,3 +216,23 @@ def test_paths_match_opensim(models, reference_dir):
     assert abs(ma[k90, 0] - os_["moment_arm"]["glmax1_r"][n + k90]) < 0.05 * abs(os_["moment_arm"]["glmax1_r"][n + k90])
     _, _, ma0 = muscle_lengths_and_moment_arms(original, ["glmax1_r"], "hip_flexion_r", np.radians([90.0]))
     assert abs(ma0[0, 0]) < 0.5 * abs(ma[k90, 0])
+
+
+@pytest.mark.reference
+def test_path_lengths_match_opensim_off_the_sagittal_plane(models, reference_dir):
+    """Flexion -30..120 by 1 deg x adduction -20..20 x rotation -30..30 by 10 deg (5285 postures): the wrapped
+    paths stay within 1 mm of OpenSim's everywhere (largest 0.43 mm, glmax1). The failure modes this guards
+    against are far larger: MuJoCo going the long way round (+90..140 mm, a side site on -x for glmax1 or on -y for
+    psoas), missed forced wraps (up to 37 mm, glmax1 without a side site), MyoLeg's iliacus sphere (5 mm)."""
+    _, _, _, model = models
+    names = [f"{n}_r" for n in CHECKED]
+    poses = [{"hip_flexion_r": f, "hip_adduction_r": a, "hip_rotation_r": r}
+             for a in np.arange(-20.0, 21.0, 10.0) for r in np.arange(-30.0, 31.0, 10.0)
+             for f in np.arange(-30.0, 121.0, 1.0)]
+    try:
+        lo, _ = opensim_lengths(reference_dir / "rajagopal2016" / "Rajagopal2016.osim", names, poses)
+    except ImportError as e:
+        pytest.skip(str(e))
+    lengths = muscle_lengths(model, names, {k: np.radians([p[k] for p in poses]) for k in poses[0]})
+    err = np.abs(lengths - lo).max(axis=0)
+    assert err.max() < 1e-3, dict(zip(names, err))
