@@ -46,10 +46,16 @@ def _column(descriptor, array: pa.Array, counts: np.ndarray) -> rr.ComponentColu
     return rr.ComponentColumn(descriptor, _ArrowBatch(array), offsets=offsets)
 
 
+# rerun's own layouts (non-nullable items): the viewer ignores a component whose arrow type differs, even only in
+# nullability ("none of the expected physical arrow types" warning; nothing drawn).
+_VEC3 = pa.list_(pa.field("item", pa.float32(), nullable=False), 3)
+_LINE_STRIP3 = pa.list_(pa.field("item", _VEC3, nullable=False))
+
+
 def _vec3_array(points: np.ndarray) -> pa.Array:
-    """(k, 3) -> arrow fixed_size_list<float32, 3> (rerun's Vec3D layout)."""
+    """(k, 3) -> arrow fixed_size_list<float32 not null, 3> (rerun's Vec3D layout)."""
     flat = pa.array(np.ascontiguousarray(points, dtype=np.float32).ravel(), pa.float32())
-    return pa.FixedSizeListArray.from_arrays(flat, 3)
+    return pa.FixedSizeListArray.from_arrays(flat, type=_VEC3)
 
 
 def check_frames(name: str, arr, n: int, tail: tuple) -> np.ndarray:
@@ -114,7 +120,7 @@ def log_muscles(rec: rr.RecordingStream, idx: list[rr.TimeColumn], muscles: Musc
     valid = ~np.isnan(muscles.points).any(axis=-1)  # (n, m, k): a prefix of each path
     points = muscles.points[valid]  # (sum counts, 3) in frame, muscle, point order
     strip_offsets = np.concatenate([[0], np.cumsum(counts.ravel())]).astype(np.int32)
-    strips = pa.ListArray.from_arrays(pa.array(strip_offsets, pa.int32()), _vec3_array(points))
+    strips = pa.ListArray.from_arrays(pa.array(strip_offsets, pa.int32()), _vec3_array(points), type=_LINE_STRIP3)
     colors = pa.array(activation_colors(muscles.activation).ravel(), pa.uint32())
     per_frame = np.full(n, m)
     rec.send_columns(

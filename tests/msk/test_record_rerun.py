@@ -219,3 +219,14 @@ def test_shipped_blueprint_loads_and_matches_code(tmp_path):
     assert views["Summary"] == ("TextDocument", "/summary")
     assert shipped["/time_panel"].frames["TimePanelBlueprint:timeline"][-1] == ["cycle_pct"]
     assert isinstance(replay_blueprint(), rr.blueprint.Blueprint)
+
+
+def test_arrow_layouts_match_rerun_components():
+    """The viewer silently draws nothing when a column's arrow type differs from rerun's own (even only in
+    nullability), so the hand-built vector and line-strip arrays must have exactly rerun's types."""
+    import rerun as rr
+
+    from msk.record.rerun_parts import _LINE_STRIP3, _vec3_array
+
+    assert _vec3_array(np.zeros((1, 3))).type == rr.components.Vector3DBatch([[0, 0, 0]]).as_arrow_array().type
+    assert _LINE_STRIP3 == rr.components.LineStrip3DBatch([[[0, 0, 0], [1, 1, 1]]]).as_arrow_array().type
