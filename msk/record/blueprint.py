@@ -1,6 +1,7 @@
 """The replay's viewer layout (rerun blueprint), and the generator of the shipped ``assets/replay_blueprint.rbl``.
 
-Layout: the 3-D scene on the left; on the right, tabs of time-series plots (hip force %BW, pressure MPa, contact
+Layout: the 3-D scene on the left, above a view of the bearing surface alone (in its own frame); on the
+right, tabs of time-series plots (hip force %BW, pressure MPa, contact
 area %, reserves and residual, all series) above the summary text. The time panel starts on ``cycle_pct``.
 
 Regenerate the shipped file with ``python scripts/write_blueprint.py`` (writes assets/replay_blueprint.rbl).
@@ -15,7 +16,7 @@ from pathlib import Path
 import rerun.blueprint as rrb
 
 from ..io.atomic import atomic_path
-from .entities import ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD
+from .entities import ENTITY_CONTACT, ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD
 
 __all__ = ["replay_blueprint", "write_blueprint", "DEFAULT_BLUEPRINT_PATH", "main"]
 
@@ -38,7 +39,12 @@ def replay_blueprint() -> rrb.Blueprint:
     )
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Spatial3DView(name="Hip replay", origin=f"/{ENTITY_WORLD}"),
+            rrb.Vertical(
+                rrb.Spatial3DView(name="Hip replay", origin=f"/{ENTITY_WORLD}"),
+                # the bearing sits inside the femoral-head mesh in the whole-body view: show it on its own too
+                rrb.Spatial3DView(name="Bearing pressure", origin=f"/{ENTITY_CONTACT}"),
+                row_shares=[3, 2],
+            ),
             rrb.Vertical(plots, rrb.TextDocumentView(name="Summary", origin=f"/{ENTITY_SUMMARY}"), row_shares=[3, 1]),
             column_shares=[3, 2],
         ),
