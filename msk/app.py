@@ -491,7 +491,10 @@ def write_replay(path, model, result, series, contact, summary, *, spawn=False, 
             rot = pelvis_from_liner(summary.get("liner", {}).get("cup_inclination_deg", 40.0),
                                     summary.get("liner", {}).get("cup_anteversion_deg", 15.0), result.side)
         kw["world_from_contact"] = world_from_contact_on_pelvis(bodies, rot, centre_body=f"femur_{result.side}")
-    md = ["# hipcontact run", ""] + [f"- **{k}**: {v}" for k, v in sorted(summary.items())
+    def show(v):
+        return f"{v:.4g}" if isinstance(v, float) else str(v)
+
+    md = ["# hipcontact run", ""] + [f"- **{k}**: {show(v)}" for k, v in sorted(summary.items())
                                     if isinstance(v, int | float | str)]
     return record_replay(path, time=result.time, cycle_percent=result.cycle_percent, bodies=bodies, muscles=muscles,
                          scalars=scalars, scalar_names=names, summary_markdown="\n".join(md), spawn=spawn,
