@@ -178,7 +178,9 @@ def add_hip_wrap_surfaces(spec: mujoco.MjSpec, *, sides: tuple[str, ...] = ("r",
     Keeps every muscle's original length range: the unmodified spec is compiled first, its ``actuator_lengthrange``
     is written into each actuator's ``lengthrange`` and the compiler's length-range computation is switched off
     (``spec.compiler.LRopt.mode = mjLRMODE_NONE``), so later compiles of this spec never recompute it.
-    Raises ValueError for an unknown side, KeyError naming a missing MyoLeg body, site or tendon.
+    Call it before :func:`msk.scaling.scale_spec` (which then scales the new geoms, sites and kept length ranges).
+    Raises ValueError for an unknown side or muscle or a second call on the same spec, KeyError naming a missing
+    MyoLeg body, site or tendon.
     """
     for side in sides:
         if side not in ("r", "l"):
@@ -188,6 +190,9 @@ def add_hip_wrap_surfaces(spec: mujoco.MjSpec, *, sides: tuple[str, ...] = ("r",
         if muscle not in known:
             raise ValueError(f"no hip wrap for muscle {muscle!r}; known: {known}")
     wraps = [w for w in HIP_WRAPS if set(w.muscles) & set(muscles)]
+    for side, wrap in ((s, w) for s in sides for w in wraps):
+        if spec.geom(wrap_geom_name(wrap, side)) is not None:
+            raise ValueError(f"spec already has {wrap_geom_name(wrap, side)!r}: hip wraps added twice")
     original = _compile(spec)
     lengthrange = {original.actuator(i).name: np.array(original.actuator_lengthrange[i], dtype=float)
                    for i in range(original.nu)}

@@ -174,6 +174,11 @@ def test_bad_arguments_are_refused():
         add_hip_wrap_surfaces(mujoco.MjSpec(), muscles=("glmax3",))
 
 
+def test_adding_twice_is_refused(models):
+    with pytest.raises(ValueError, match="twice"):
+        add_hip_wrap_surfaces(models[2])
+
+
 def test_muscle_selection_changes_only_those_paths(models):
     _, original, _, _ = models
     spec = load_myoleg_spec()
