@@ -161,3 +161,22 @@ def test_report_frames(mm, gait_like):
     assert np.linalg.det(bergmann_from_femur("l")) == pytest.approx(-1.0)
     # a force pushing the head straight down (femur -y) enters at the top of the head
     np.testing.assert_allclose(head_contact_point(np.array([[0.0, -5.0, 0.0]]), 0.014), [[0.0, 0.014, 0.0]])
+
+
+def test_report_frames_match_mujoco_body_orientations(mm, gait_like):
+    """Frame changes by a second path (the main model's own body rotations, not the maps' stored ones): a
+    transposed or swapped rotation keeps every norm, so only this catches it."""
+    st, grfs, tensions = gait_like
+    jr = joint_reactions(mm, reaction_maps(mm, st, grfs), tensions)
+    d = mujoco.MjData(mm.model)
+    for side in "rl":
+        hr = getattr(jr, f"hip_{side}")
+        for k in range(st.n_frames):
+            d.qpos[:] = st.qpos[k]
+            mujoco.mj_kinematics(mm.model, d)
+            world_from_femur = d.xmat[mm.body_id(f"femur_{side}")].reshape(3, 3)
+            world_from_pelvis = d.xmat[mm.body_id("pelvis")].reshape(3, 3)
+            np.testing.assert_allclose(hr.force_world[k], world_from_femur @ hr.force_femur[k], atol=1e-9)
+            np.testing.assert_allclose(hr.force_pelvis[k], world_from_pelvis.T @ hr.force_world[k], atol=1e-9)
+            pelvis_from_femur = world_from_pelvis.T @ world_from_femur
+            assert not np.allclose(pelvis_from_femur, np.eye(3), atol=0.05)  # the pose really rotates the femur

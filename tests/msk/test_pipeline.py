@@ -68,6 +68,10 @@ def test_balanced_motion_has_no_residual_and_no_reserves(mm, run):
     assert res.body_weight == mm.weight and res.hip.body_weight == mm.weight
     # standing on two legs, each hip carries more than the half body weight it supports (muscles add to it)
     assert np.all(-res.reactions.hip_r.force_world[:, 2] > 0.3 * mm.weight)
+    # on the head, pushed distally along the shaft: Bergmann -z on both sides (the left is mirrored, not rotated)
+    for hip in (res.reactions.hip_r, res.reactions.hip_l):
+        assert np.all(hip.force_bergmann[:, 2] < -0.3 * mm.weight)
+        assert np.all(hip.force_pelvis[:, 1] < -0.3 * mm.weight)  # pelvis frame: inferior
     assert np.all(res.reactions.knee_l.compressive > 0.3 * mm.weight)
 
 
