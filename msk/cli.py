@@ -60,6 +60,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--frames", type=_positive(int), default=201, help="frames per built-in motion (201)")
     s.add_argument("--mass", type=_positive(float), default=None, help="subject mass [kg] (scales the model)")
     s.add_argument("--height", type=_positive(float), default=None, help="subject height [m] (scales the model)")
+    s.add_argument("--myoleg-paths", action="store_true",
+                   help="use MyoLeg's own muscle paths (without the restored Rajagopal hip wrap surfaces)")
     s.add_argument("--criterion", choices=("activation", "min-hip-force"), default="activation",
                    help="static-optimisation criterion (sum of squared activations)")
     s.add_argument("--hip", choices=("tha", "natural"), default="tha",

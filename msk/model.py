@@ -157,10 +157,10 @@ def _compile(spec: mujoco.MjSpec, analysis: bool) -> mujoco.MjModel:
 
 def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool) -> mujoco.MjSpec:
     spec = load_myoleg_spec()
-    if hip_wraps:
-        from .wraps import add_wrap_surfaces
+    if hip_wraps:  # before scaling, so the wrap geometry scales with the bones
+        from .wrapping import add_hip_wrap_surfaces
 
-        add_wrap_surfaces(spec)
+        add_hip_wrap_surfaces(spec)
     if scale is not None:
         from .scaling import scale_spec
 
@@ -406,12 +406,13 @@ def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False) -> Ms
     return mm
 
 
-def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: bool = False) -> MskModel:
+def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: bool = True) -> MskModel:
     """Compose MyoLeg + project pieces.
 
     scale: :class:`msk.scaling.SubjectScale` or None (generic model). implant: sites of the implant head and cup.
-    hip_wraps: route glmax1/glmax2 over their pelvis wrap cylinders as in Rajagopal 2016 (``models/hip_wraps.xml``;
-        matters in deep hip flexion, e.g. sit-to-stand; unchanged paths near extension).
+    hip_wraps: restore the glmax1/glmax2/psoas/iliacus pelvis wrap cylinders of Rajagopal 2016 that MyoLeg's
+        conversion dropped (:mod:`msk.wrapping`; paths within 0.5 mm of OpenSim's over the hip's range, glmax1
+        moment arm at 90 deg flexion -31 mm instead of -9 mm). Default on; False gives MyoLeg's own paths.
     """
     implant = ImplantConfig() if implant is None else implant
     model = _compile(_myoleg_spec(scale, implant, hip_wraps), analysis=False)

@@ -1,4 +1,5 @@
-"""Restored glmax1/glmax2 wrapping: OpenSim's deep-flexion moment arm, unchanged paths in extension, FD moment arms."""
+"""Restored hip wrapping in the composed model (msk.wrapping via build_model): OpenSim's deep-flexion moment arm,
+glmax paths unchanged in extension, FD moment arms, pickling."""
 
 from __future__ import annotations
 
@@ -10,12 +11,14 @@ import pytest
 
 from msk.model import build_model, default_model
 
-MUSCLES = ("glmax1_r", "glmax2_r", "glmax1_l", "glmax2_l")
+GLMAX = ("glmax1_r", "glmax2_r", "glmax1_l", "glmax2_l")
+# psoas and iliacus wrap over the pelvic brim in OpenSim even when upright, so their paths change everywhere
+MUSCLES = GLMAX + ("psoas_r", "psoas_l", "iliacus_r", "iliacus_l")
 
 
 @pytest.fixture(scope="module")
 def pair():
-    return default_model(), build_model(hip_wraps=True)
+    return build_model(hip_wraps=False), default_model()
 
 
 def _flexion_arms(mm, flexion_deg, side="r"):
@@ -47,8 +50,10 @@ def test_glmax1_deep_flexion_moment_arm_matches_opensim(pair):
 
 def test_paths_unchanged_where_nothing_wraps(pair):
     generic, wrapped = pair
+    unwrapped = [k for k, n in enumerate(generic.muscle_names) if n not in MUSCLES or n in GLMAX]
     for flexion in (-20.0, 0.0):
-        np.testing.assert_allclose(_flexion_arms(wrapped, flexion), _flexion_arms(generic, flexion), atol=1e-9)
+        np.testing.assert_allclose(_flexion_arms(wrapped, flexion)[unwrapped],
+                                   _flexion_arms(generic, flexion)[unwrapped], atol=1e-9)
     others = [k for k, n in enumerate(generic.muscle_names) if n not in MUSCLES]
     np.testing.assert_allclose(_flexion_arms(wrapped, 90.0)[others], _flexion_arms(generic, 90.0)[others], atol=1e-9)
     assert wrapped.muscle_names == generic.muscle_names
