@@ -92,8 +92,12 @@ def test_named_cartilage_laws():
     Ep = confined_modulus(10e6, 0.43)
     for name in CARTILAGE_LAW_NAMES[:-1]:
         p, k = cartilage_law(name).pressure(d, h)
-        assert p[0] == 0.0 and k[1] == pytest.approx(Ep / h[1], rel=0.6)  # all share the small-strain modulus
-        assert np.all(np.diff(p) > 0)
+        assert p[0] == 0.0 and np.all(np.diff(p) > 0)
+        # all share the small-strain modulus: k -> E'/h as eps -> 0 (first-order error ~ eps = 1e-7)
+        _, k0 = cartilage_law(name).pressure(np.array([1e-7 * h[0]]), h[:1])
+        assert k0[0] == pytest.approx(Ep / h[0], rel=1e-6)
+        # and stiffen with compression (linear excepted): k at 8.6 % strain exceeds E'/h
+        assert k[1] >= Ep / h[1] * (1 - 1e-12) and (name == "linear" or k[1] > 1.05 * Ep / h[1])
     assert cartilage_law("log") == LogLaw(10e6, 0.43)
     with pytest.raises(DegenerateLawError, match="no elastic equilibrium"):
         cartilage_law("literal")
