@@ -73,7 +73,7 @@ class LinerGeometry:
         edge = self.edge_polar_deg - self.rim_chamfer_deg
         if not (0 <= self.rim_chamfer_deg < self.edge_polar_deg and 10.0 <= edge <= 120.0):
             raise GeometryError(f"bearing edge polar angle {edge} deg (edge - chamfer) must lie in [10, 120] deg")
-        if int(self.n_faces) < 500:
+        if not (np.isfinite(self.n_faces) and int(self.n_faces) >= 500):
             raise GeometryError(f"LinerGeometry.n_faces must be >= 500, got {self.n_faces!r}")
 
     @property
@@ -150,6 +150,8 @@ def build_liner(geometry: LinerGeometry | None = None) -> Liner:
 
 
 def _load(mesh_or_path, scale: float, what: str) -> tuple[trimesh.Trimesh, str]:
+    if not (np.isfinite(scale) and scale > 0):
+        raise MeshError(f"units_to_m must be finite and > 0 (1e-3 for a file in mm), got {scale!r}")
     if isinstance(mesh_or_path, trimesh.Trimesh):
         m, src = mesh_or_path.copy(), "<trimesh>"
     else:
@@ -163,6 +165,9 @@ def _load(mesh_or_path, scale: float, what: str) -> tuple[trimesh.Trimesh, str]:
         src = str(path)
     if not isinstance(m, trimesh.Trimesh) or len(m.faces) == 0:
         raise MeshError(f"{src}: {what} has no triangles")
+    bad = ~np.isfinite(np.asarray(m.vertices, dtype=float)).all(axis=1)
+    if bad.any():
+        raise MeshError(f"{src}: {what} vertex {int(np.argmax(bad))} is not finite ({int(bad.sum())} NaN/inf vertices)")
     m.apply_scale(scale)
     return m, src
 
@@ -187,6 +192,10 @@ def import_liner(
     thickness_mm. The mesh is used in its own frame: put the centre at the origin and the pole on +z to use
     the liner-frame conventions (cop_angle is measured from the fitted cap's mean axis).
     """
+    if not (np.isfinite(head_diameter_mm) and head_diameter_mm > 0):
+        raise GeometryError(f"head_diameter_mm must be finite and > 0, got {head_diameter_mm!r}")
+    if thickness_mm is not None and not (np.isfinite(thickness_mm) and thickness_mm > 0):
+        raise GeometryError(f"thickness_mm must be finite and > 0, got {thickness_mm!r}")
     m, src = _load(bearing_surface, units_to_m, "bearing surface")
     v, f = np.asarray(m.vertices, float), np.asarray(m.faces, np.int64)
     if not m.is_winding_consistent:

@@ -146,6 +146,27 @@ def test_import_checks(tmp_path, coarse):
         import_liner(tmp_path / "nope.stl", head_diameter_mm=28.0, thickness_mm=9.0)
 
 
+def test_import_refuses_bad_numbers(coarse):
+    """NaN vertices, a zero/negative unit scale, a non-positive or NaN head diameter or thickness are refused with
+    the argument named (not a LinAlgError from the sphere fit or a misleading clearance message)."""
+    v, f = coarse.vertices.copy(), coarse.faces
+    mesh = trimesh.Trimesh(v, f, process=False)
+    nan = v.copy()
+    nan[5] = np.nan
+    with pytest.raises(MeshError, match="vertex 5 is not finite"):
+        import_liner(trimesh.Trimesh(nan, f, process=False), head_diameter_mm=28.0, thickness_mm=9.0, units_to_m=1)
+    for units in (0.0, -1e-3, np.nan):
+        with pytest.raises(MeshError, match="units_to_m"):
+            import_liner(mesh, head_diameter_mm=28.0, thickness_mm=9.0, units_to_m=units)
+    for bad in (0.0, -28.0, np.nan):
+        with pytest.raises(GeometryError, match="head_diameter_mm"):
+            import_liner(mesh, head_diameter_mm=bad, thickness_mm=9.0, units_to_m=1)
+        with pytest.raises(GeometryError, match="thickness_mm"):
+            import_liner(mesh, head_diameter_mm=28.0, thickness_mm=bad, units_to_m=1)
+    with pytest.raises(GeometryError, match="n_faces"):
+        LinerGeometry(n_faces=np.nan)
+
+
 def test_murray_placement():
     """The acetabular axis reproduces Murray's radiographic definitions: anteversion = angle with the coronal
     plane, inclination = angle of its coronal projection from the inferior axis; the rotation is proper and its
