@@ -19,8 +19,11 @@ def full_coordinates(model, named: dict[str, np.ndarray], n: int) -> np.ndarray:
     return coords
 
 
-def poses_in_pelvis(model, coords: np.ndarray, bodies: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
-    """``pelvis_from_body`` rotations (n, k, 3, 3) and origins [m] (n, k, 3) of ``bodies`` for coords (n, 14)."""
+def poses_in_pelvis(model, coords: np.ndarray, bodies: tuple[str, ...], *, with_com: bool = False):
+    """``pelvis_from_body`` rotations (n, k, 3, 3) and origins [m] (n, k, 3) of ``bodies`` for coords (n, 14).
+
+    with_com: also return the whole-body centre of mass in the pelvis frame [m] (n, 3).
+    """
     m = model.model
     d = mujoco.MjData(m)
     fb_from_pelvis, pelvis_in_fb = pelvis_offset(model)
@@ -32,12 +35,16 @@ def poses_in_pelvis(model, coords: np.ndarray, bodies: tuple[str, ...]) -> tuple
     ids = [model.body_id(b) for b in bodies]
     rot = np.empty((coords.shape[0], len(ids), 3, 3))
     pos = np.empty((coords.shape[0], len(ids), 3))
+    com = np.empty((coords.shape[0], 3))
     for k in range(coords.shape[0]):
         d.qpos[:] = qpos[k]
         mujoco.mj_kinematics(m, d)
         rot[k] = d.xmat[ids].reshape(-1, 3, 3)
         pos[k] = d.xpos[ids]
-    return rot, pos
+        if with_com:
+            mujoco.mj_comPos(m, d)
+            com[k] = d.subtree_com[0]
+    return (rot, pos, com) if with_com else (rot, pos)
 
 
 def euler_pelvis(tilt, list_, rotation) -> np.ndarray:

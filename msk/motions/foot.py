@@ -1,24 +1,26 @@
-"""The foot's sole as a smooth convex rocker, and rolling without slip on the floor.
+"""The foot's sole as a convex rocker (heel arc, flat mid-foot, toe arc), and rolling without slip on the floor.
 
 Sole
 ----
 The sole is a convex curve in the sagittal (x-y) plane of the ``calcn`` body frame (x toward the toes, y up at
-the neutral pose), at the foot's mid-line. It is defined by its radius of curvature as a function of the foot
-pitch ``psi`` (rotation of the foot about its lateral axis, positive = toes up): a heel pad (radius
-``HEEL_RADIUS``), a nearly flat mid-foot (a large radius concentrated around psi = 0, so the whole length from
-the heel bottom to the toe pads touches within ~2 mm when the foot is flat) and the toe pads (``TOE_RADIUS``).
-The point of the sole in contact at pitch psi is where its tangent is horizontal:
-``c(psi) = c(0) - int_0^psi rho(u) (cos u, -sin u) du``. Because rho > 0 and smooth, c(psi) is smooth, so a foot
-that rolls heel -> flat -> toe moves smoothly (no pivot jumps, no velocity kinks).
+the neutral pose), at the foot's mid-line: a flat segment from the heel pad to the toe pads, closed by a heel
+arc of radius :data:`HEEL_RADIUS` (centred near the ankle joint, Perry's *heel rocker*: rolling on it carries the
+ankle forward without lifting or dropping it) and a toe arc of radius :data:`TOE_RADIUS` (the *forefoot rocker*
+about the metatarsal heads). At foot pitch ``psi`` (rotation about the foot's lateral axis, toes up positive) the
+point of the sole in contact is where its tangent is horizontal: on the heel arc for psi > 0, on the toe arc for
+psi < 0; a flat foot (psi = 0) touches along the whole segment, and its motion does not depend on which of its
+points is taken. The gait generator holds psi exactly at zero in mid-stance and leaves zero with zero rate and
+acceleration, so the switch from heel to toe pivot is smooth to second order (a large-radius rocker instead would
+need the foot to turn slowly while its contact runs along the sole, or the body accelerates by ~rho psi'^2).
 
 The heel and toe ends are read from the model's foot meshes (lowest mesh points near each end), so the sole
 follows a scaled foot.
 
 Rolling without slip
 --------------------
-The sole's contact point is a material point with zero velocity: for foot pose (R, p) ``p' = -omega x (R c)``.
-Equivalently the world contact point moves by ``R dc`` (the geometric roll), which :func:`roll` integrates with
-the trapezoid rule; the floor height of the contact point stays zero because ``R dc`` is horizontal.
+The contact point is a material point with zero velocity: for foot pose (R, p) ``p' = -omega x (R c)``.
+Equivalently the world contact point moves by ``R dc`` (the geometric roll, including the jump between the
+ends of a flat foot), which :func:`roll` integrates with the trapezoid rule; the contact point stays on the floor.
 """
 
 from __future__ import annotations
@@ -27,33 +29,34 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
-from scipy.interpolate import CubicSpline
 
-__all__ = ["Sole", "sole_of", "roll", "HEEL_RADIUS", "TOE_RADIUS"]
+__all__ = ["Sole", "sole_of", "make_sole", "roll", "HEEL_RADIUS", "TOE_RADIUS"]
 
-HEEL_RADIUS = 0.025  # [m] heel-pad radius of curvature (order of the calcaneal tuberosity + pad)
-TOE_RADIUS = 0.012  # [m] toe-pad radius
-_FLAT_SIGMA = 0.04  # [rad] width (1 sd) of the pitch band over which the flat mid-foot is in contact (~2.3 deg)
+HEEL_RADIUS = 0.06  # [m] heel rocker radius: heel pad to ankle joint distance in MyoLeg (~0.062 m)
+TOE_RADIUS = 0.012  # [m] toe-pad radius under the metatarsal heads / toes
 
 
 @dataclass(frozen=True)
 class Sole:
     """Rocker sole of one foot, in the ``calcn`` frame.
 
-    heel, toe: [m] (x, y) in the calcn frame of the sole's heel and toe ends of the flat part.
+    heel, toe: [m] (x, y) in the calcn frame of the ends of the flat part (y: the sole line, shared).
     z: [m] lateral (calcn z) offset of the sole plane.
     """
 
     heel: np.ndarray
     toe: np.ndarray
     z: float
-    _spline: CubicSpline
 
     def point(self, psi) -> np.ndarray:
         """[m] contact point in the calcn frame for foot pitch ``psi`` [rad], shape psi.shape + (3,)."""
         psi = np.clip(np.asarray(psi, dtype=np.float64), -np.pi / 2, np.pi / 2)
-        xy = self._spline(psi)
-        return np.concatenate([xy, np.full(psi.shape + (1,), self.z)], axis=-1)
+        up = psi >= 0.0
+        radius = np.where(up, HEEL_RADIUS, TOE_RADIUS)
+        end_x = np.where(up, self.heel[0], self.toe[0])
+        x = end_x - radius * np.sin(psi)
+        y = self.heel[1] + radius * (1.0 - np.cos(psi))
+        return np.stack([x, y, np.full(psi.shape, self.z)], axis=-1)
 
     def curve(self, n: int = 101) -> np.ndarray:
         """[m] points along the whole sole (heel end to toe end), calcn frame, shape (n, 3)."""
@@ -61,39 +64,14 @@ class Sole:
 
     def contact(self, world_from_calcn: np.ndarray) -> np.ndarray:
         """[m] lowest point of the sole (calcn frame), shape (n, 3), for orientations of shape (n, 3, 3)."""
-        down = -world_from_calcn[:, 2, :]  # world -z in the calcn frame (rows of R^T ... = R[2, :])
-        psi = np.arctan2(-down[:, 0], -down[:, 1])
-        return self.point(psi)
-
-
-def _rho(psi: np.ndarray, flat_radius: float) -> np.ndarray:
-    ends = TOE_RADIUS + (HEEL_RADIUS - TOE_RADIUS) * 0.5 * (1.0 + np.tanh(psi / 0.02))
-    return ends + flat_radius * np.exp(-0.5 * (psi / _FLAT_SIGMA) ** 2)
-
-
-def _integrate(psi: np.ndarray, flat_radius: float) -> np.ndarray:
-    """(x, y) of c(psi) - c(0) by the trapezoid rule on the grid ``psi`` (which contains 0)."""
-    f = _rho(psi, flat_radius)[:, None] * np.stack([-np.cos(psi), np.sin(psi)], axis=1)
-    cum = np.concatenate([[[0.0, 0.0]], np.cumsum(0.5 * (f[1:] + f[:-1]) * np.diff(psi)[:, None], axis=0)])
-    i0 = int(np.argmin(np.abs(psi)))
-    return cum - cum[i0]
+        down = -world_from_calcn[:, 2, :]  # world -z in the calcn frame
+        return self.point(np.arctan2(-down[:, 0], -down[:, 1]))
 
 
 def make_sole(heel: np.ndarray, toe: np.ndarray, z: float) -> Sole:
     """Sole whose flat part runs from ``heel`` to ``toe`` ((x, y), calcn frame; the lower y is the sole line)."""
-    heel, toe = np.asarray(heel, dtype=float), np.asarray(toe, dtype=float)
-    psi = np.linspace(-np.pi / 2, np.pi / 2, 4001)
-    edge = 3.0 * _FLAT_SIGMA
-    i_h, i_t = int(np.argmin(np.abs(psi - edge))), int(np.argmin(np.abs(psi + edge)))
-    # span of the flat part is linear in the flat radius: choose it so the flat part spans heel -> toe.
-    s0 = _integrate(psi, 0.0)
-    s1 = _integrate(psi, 1.0) - s0
-    length = toe[0] - heel[0]
-    flat = (length - (s0[i_t, 0] - s0[i_h, 0])) / (s1[i_t, 0] - s1[i_h, 0])
-    xy = _integrate(psi, flat)
-    x_shift = 0.5 * (heel[0] + toe[0]) - 0.5 * (xy[i_h, 0] + xy[i_t, 0])
-    xy = xy + np.array([x_shift, min(heel[1], toe[1])])
-    return Sole(heel, toe, float(z), CubicSpline(psi, xy, axis=0))
+    line = min(float(heel[1]), float(toe[1]))
+    return Sole(np.array([heel[0], line]), np.array([toe[0], line]), float(z))
 
 
 def sole_of(model, side: str) -> Sole:

@@ -62,6 +62,10 @@ class GaitPattern:
     """One leg's joint curves [deg] (heel strike at phase 0) and the pelvis angles [deg], one stride.
 
     speed: [m/s] walking speed; stance: stance fraction of the cycle (toe-off phase).
+    vertical_amplitude: amplitude A of the total vertical ground force ``BW (1 + A cos(4 pi (u - u_ds)))``
+    (peaks in double support, valley in mid-stance).
+    stride_length: [m] target stride: ~1.3 / ~1.55 leg lengths at 1.0 / 1.5 m/s (cadence ~100 / ~124 steps/min
+    for MyoLeg's ~0.93 m leg; Grieve & Gear 1966, Perry ch. 22).
     leg: curves by name (:data:`LEG_CURVES`); tilt, list_, rotation: OpenSim pelvis angles for the case where
     the studied leg is the right one.
     """
@@ -69,6 +73,8 @@ class GaitPattern:
     name: str
     speed: float
     stance: float
+    vertical_amplitude: float
+    stride_length: float
     leg: dict[str, Periodic]
     tilt: Periodic
     list_: Periodic
@@ -96,6 +102,8 @@ def gait_pattern(fast: bool = False) -> GaitPattern:
         name="gait-fast" if fast else "gait",
         speed=1.5 if fast else 1.0,
         stance=stance,
+        vertical_amplitude=0.25 if fast else 0.15,
+        stride_length=1.45 if fast else 1.2,
         leg=leg,
         tilt=_harmonic(1.0, 2, 0.05),  # posterior tilt peaks just after each heel strike
         list_=_harmonic(-3.0 if not fast else -3.5, 1, 0.22),  # right side up (left drops) in right mid-stance

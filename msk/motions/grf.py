@@ -13,10 +13,11 @@ Split between the feet
 Each loaded foot ``i`` gets ``F_i = w_i F`` (weights sum to one; smooth in double support). Parallel forces
 produce the required horizontal moment exactly when the load-weighted mean of their points of application is
 the *dynamic centre of pressure* ``p*``: the floor point about which the required moment is vertical. Each
-foot's centre of pressure is its sole contact point ``c_i`` (rolling heel -> toe) moved by the common shift
-``p* - sum_j w_j c_j`` (in single support that is ``p*`` itself). The vertical remainder is a free torque
-shared by the same weights. The wrench then matches the dynamics to round-off, and no foot gets a horizontal
-free torque (a foot cannot apply one).
+foot's centre of pressure is a reference point ``c_i`` on its sole (the generator's heel -> toe path for
+walking, the mid-sole for planted feet) moved by the common shift ``p* - sum_j w_j c_j``; in single support
+that is ``p*`` itself, so the CoP there is not a choice but a consequence of the motion. The vertical
+remainder is a free torque shared by the same weights. The wrench then matches the dynamics to round-off, and
+no foot gets a horizontal free torque (a foot cannot apply one).
 """
 
 from __future__ import annotations
@@ -27,7 +28,8 @@ import numpy as np
 from ..kinematics import states_from_motion
 from ..motion import GroundReaction, Motion
 
-__all__ = ["required_wrench", "split_wrench", "with_ground_reactions", "sole_contacts"]
+__all__ = ["required_wrench", "split_wrench", "with_ground_reactions", "sole_contacts", "sole_points",
+           "dynamic_cop"]
 
 
 def required_wrench(model, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
@@ -104,10 +106,35 @@ def sole_contacts(model, motion: Motion, sides: tuple[str, ...]) -> np.ndarray:
     return out
 
 
-def with_ground_reactions(model, motion: Motion, sides: tuple[str, ...], weights: np.ndarray) -> Motion:
-    """``motion`` with ground reactions on the feet ``sides`` (``calcn_<side>``) that balance its dynamics."""
+def sole_points(model, motion: Motion, sides: tuple[str, ...], fraction) -> np.ndarray:
+    """[m] (n, k, 3) world points on each foot's sole line, ``fraction`` (scalar or (n, k)) from heel to toe."""
+    from .foot import sole_of
+
+    m = model.model
+    d = mujoco.MjData(m)
+    states = states_from_motion(model, motion)
+    frac = np.broadcast_to(np.asarray(fraction, dtype=float), (motion.n_frames, len(sides)))
+    soles = [sole_of(model, s) for s in sides]
+    ids = [model.body_id(f"calcn_{s}") for s in sides]
+    out = np.empty((motion.n_frames, len(sides), 3))
+    for k in range(motion.n_frames):
+        d.qpos[:] = states.qpos[k]
+        mujoco.mj_kinematics(m, d)
+        for i, (sole, b) in enumerate(zip(soles, ids)):
+            local = np.array([sole.heel[0] + frac[k, i] * (sole.toe[0] - sole.heel[0]), sole.heel[1], sole.z])
+            out[k, i] = d.xpos[b] + d.xmat[b].reshape(3, 3) @ local
+    return out
+
+
+def with_ground_reactions(model, motion: Motion, sides: tuple[str, ...], weights: np.ndarray,
+                          fraction=0.5) -> Motion:
+    """``motion`` with ground reactions on the feet ``sides`` (``calcn_<side>``) that balance its dynamics.
+
+    weights: (n, k) load shares; fraction: reference point of each foot along its sole, heel (0) to toe (1),
+    scalar or (n, k) (see the module docstring).
+    """
     force, moment = required_wrench(model, motion)
-    contacts = sole_contacts(model, motion, sides)
+    contacts = sole_points(model, motion, sides, fraction)
     grfs = split_wrench(force, moment, tuple(f"calcn_{s}" for s in sides), np.asarray(weights, float), contacts)
     return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
                   motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)

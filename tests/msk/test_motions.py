@@ -53,9 +53,7 @@ def test_ground_reactions_balance_the_dynamics(model, name):
         assert np.abs(g.torque[:, :2]).max() < 1e-9
 
 
-@pytest.mark.parametrize("name", [pytest.param(n, marks=pytest.mark.xfail(
-    reason="gait-fast kinematics demand a pulling ground force in late stance - known defect", strict=True))
-    if n in ("gait-fast",) else n for n in BUILTIN_MOTIONS])
+@pytest.mark.parametrize("name", BUILTIN_MOTIONS)
 def test_feet_only_push(model, name):
     for g in _motion(model, name).ground_reactions:
         assert g.force[:, 2].min() > -1e-9 * model.weight
@@ -121,7 +119,6 @@ def test_planted_feet_do_not_move(model, name):
     assert np.abs(contacts[:, :, 2]).max() < 2e-3  # sole on the floor within 2 mm
 
 
-@pytest.mark.xfail(reason="calcn origin moves ~5 mm in mid-stance (flat-foot window/rolling to be fixed)", strict=True)
 def test_gait_stance_foot_flat_phase_is_still_and_on_floor(model):
     """Mid-stance (foot flat, single support): the studied foot neither slides nor penetrates (< 1 mm)."""
     from msk.motions.grf import sole_contacts
@@ -175,8 +172,6 @@ def _humps(fz):
 
 
 @pytest.mark.reference
-@pytest.mark.xfail(reason="built-in gait vertical GRF is not yet a clean double hump (see msk/motions report)",
-                   strict=True)
 def test_gait_vertical_grf_humps_match_real_trial(model, reference_dir):
     tab = _read_mot(reference_dir / "subject01_walk" / "subject01_walk1_grf.mot")
     sel = (tab.time >= 0.618) & (tab.time <= 1.852)

@@ -1,0 +1,391 @@
+"""Solver for one walking stride: planted rolling feet, closed double support, inverted-pendulum dynamics.
+
+Unknowns: smooth corrections (Fourier series of order :data:`ORDER`) added to hip flexion, hip adduction, knee
+and ankle of the textbook curves, the same correction on both legs half a cycle apart (symmetric gait).
+
+Given the corrections, everything else follows from the model's forward kinematics:
+
+* each foot in stance rolls without slip on its rocker sole (:func:`msk.motions.foot.roll`), which fixes the
+  pelvis position relative to that foot's footprint; in mid-stance the ankle is adjusted so the foot is exactly
+  flat, and through the stance the hip rotation so the foot does not spin (:meth:`Stride.flat_foot_fix`);
+* the pelvis is the smooth load-weighted mean of the two foot-based positions in double support.
+
+Residuals (regularised Levenberg-Marquardt, finite-difference contact-point Jacobians):
+
+1. **double-support closure**: the two foot-based pelvis positions differ only by the (free, horizontal) vector
+   between the footprints; both footprints on the floor;
+2. **dynamics**: the horizontal whole-body CoM acceleration obeys the inverted-pendulum relation
+   ``a_h = (g + a_z) / z_c * (c_h - p_h)`` about a centre of pressure ``p`` that moves from heel to toe of the
+   stance foot (and from the trailing toe to the leading heel in double support): the motion then needs
+   ground reactions under the feet (whole-body angular momentum about the CoM is small in walking); the
+   vertical CoM acceleration follows the textbook total vertical force (:meth:`Stride.vertical_target`);
+3. **stride length** near the pattern's (the period is stride / speed, so this sets the cadence);
+4. **regularisation**: corrections stay small (curvature-weighted).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..motion import WORLD_FROM_OPENSIM
+from .curves import smoothstep
+from .fk import euler_pelvis, full_coordinates, poses_in_pelvis
+from .foot import roll, sole_of
+from .gait_curves import LEG_CURVES, GaitPattern
+
+__all__ = ["Stride", "StrideSolution", "solve_stride", "CORRECTED", "ORDER", "foot_pitch", "foot_yaw",
+           "flat_window", "planted_window"]
+
+CORRECTED = ("hip_flexion", "hip_adduction", "knee_angle", "ankle_angle")
+ORDER = 6
+GRAVITY = 9.81
+W_DS = 10.0  # weight of the RMS double-support mismatch [1/m]
+W_REG = 0.01  # [m/rad] 1 rad of correction costs like 1 cm RMS of double-support mismatch
+W_DYN = 1e-2  # [s^2] 1 m/s^2 RMS of dynamics residual costs like 1 mm RMS of mismatch (W_DS)
+W_STRIDE = 1.0  # 1 cm of stride-length error costs like 1 cm RMS of double-support mismatch / 10
+W_POS = 1.0  # 1 cm RMS of CoM distance from its pendulum path costs like 1 mm RMS of mismatch (W_DS)
+#: relative weights of the lateral and fore-aft pendulum residuals
+W_AXES = np.array([1.0, 1.0])
+_FD = 1e-6  # [rad] finite-difference step of the contact-point Jacobian
+
+
+def foot_pitch(world_from_calcn: np.ndarray) -> np.ndarray:
+    """[rad] (n,) foot pitch (toes up positive) in the calcn sagittal plane, as the sole sees it."""
+    down = -world_from_calcn[:, 2, :]
+    return np.arctan2(-down[:, 0], -down[:, 1])
+
+
+def flat_window(u: np.ndarray, pattern: GaitPattern) -> np.ndarray:
+    """1 while the foot is flat (after the heel rocker, before heel rise), 0 elsewhere; C2 edges."""
+    u = np.mod(u, 1.0)
+    rise = smoothstep((u - 0.02) / 0.08)
+    heel_off = pattern.stance - 0.37  # heel rise begins in terminal stance (~25 % slow, ~22 % fast)
+    return rise * (1.0 - smoothstep((u - heel_off) / 0.2))
+
+
+def foot_yaw(world_from_calcn: np.ndarray) -> np.ndarray:
+    """[rad] (n,) heading of the foot's long axis (calcn x) on the floor, about world z."""
+    fwd = world_from_calcn[:, :, 0]
+    return np.arctan2(fwd[:, 1], fwd[:, 0])
+
+
+def planted_window(u: np.ndarray, pattern: GaitPattern) -> np.ndarray:
+    """1 over the stance (heel strike to toe-off), easing to 0 over 8 % of the cycle in swing on both sides; C2."""
+    u = np.mod(u, 1.0)
+    after_off = smoothstep((u - pattern.stance) / 0.08)
+    before_strike = smoothstep((u - 0.92) / 0.08)
+    return np.where(u <= pattern.stance, 1.0, np.maximum(1.0 - after_off, before_strike))
+
+
+def pelvis_rotation(pattern: GaitPattern, u: np.ndarray, side: str) -> np.ndarray:
+    """``world_from_pelvis`` (n, 3, 3) from the pattern's pelvis angles (mirrored when the left leg leads)."""
+    sign = 1.0 if side == "r" else -1.0
+    return WORLD_FROM_OPENSIM @ euler_pelvis(np.radians(pattern.tilt(u)), np.radians(sign * pattern.list_(u)),
+                                             np.radians(sign * pattern.rotation(u)))
+
+
+def _basis(u: np.ndarray) -> np.ndarray:
+    cols = [np.ones_like(u)]
+    for k in range(1, ORDER + 1):
+        cols += [np.cos(2 * np.pi * k * u), np.sin(2 * np.pi * k * u)]
+    return np.stack(cols, axis=1)
+
+
+def _offset_free(e: np.ndarray) -> np.ndarray:
+    out = e.copy()
+    out[:, :2] -= e[:, :2].mean(axis=0)
+    return out
+
+
+def _second_difference(n: int) -> np.ndarray:
+    d = -2.0 * np.eye(n) + np.eye(n, k=1) + np.eye(n, k=-1)
+    d[0, -1] = d[-1, 0] = 1.0
+    return d
+
+
+@dataclass
+class _Eval:
+    coords: np.ndarray
+    feet: dict  # side -> (stance frames, pelvis - footprint, contact in calcn, calcn - footprint, world_from_calcn)
+    com_offset: np.ndarray  # (n, 3) world CoM minus pelvis origin
+
+
+@dataclass(frozen=True)
+class StrideSolution:
+    """A solved stride on the grid ``u`` (n phases in [0, 1)).
+
+    coordinates: [rad] (n, 14); pelvis_position: [m] (n, 3) world; world_from_pelvis: (n, 3, 3);
+    stride: [m] (3,) world displacement per cycle; period: [s]; weight: (n,) load share of the studied foot;
+    mismatch: [m] largest remaining double-support disagreement; dynamics_rms: [m/s^2] RMS pendulum residual.
+    """
+
+    u: np.ndarray
+    coordinates: np.ndarray
+    pelvis_position: np.ndarray
+    world_from_pelvis: np.ndarray
+    stride: np.ndarray
+    period: float
+    side: str
+    other: str
+    weight: np.ndarray
+    mismatch: float
+    dynamics_rms: float
+
+
+class Stride:
+    """Forward model of one stride for a correction array x of shape (len(CORRECTED), 2 ORDER + 1)."""
+
+    def __init__(self, model, pattern: GaitPattern, side: str, n: int) -> None:
+        self.model, self.pattern, self.side = model, pattern, side
+        self.other = "l" if side == "r" else "r"
+        self.n, self.half = n, n // 2
+        self.u = np.arange(n) / n
+        self.rp = pelvis_rotation(pattern, self.u, side)
+        self.soles = {s: sole_of(model, s) for s in (side, self.other)}
+        self.b = {side: _basis(self.u), self.other: _basis(self.u - 0.5)}
+        self.n_st = int(round(pattern.stance * n))
+        self.ds = np.arange(0, self.n_st - self.half + 1)  # first double support (studied leg leading)
+        self.bodies = (f"calcn_{side}", f"calcn_{self.other}")
+        ds_len = pattern.stance - 0.5
+        self.weight = np.where(self.u < 0.5, smoothstep(self.u / ds_len), 1.0 - smoothstep((self.u - 0.5) / ds_len))
+        self.flat = {side: flat_window(self.u, pattern), self.other: flat_window(self.u - 0.5, pattern)}
+        self.planted = {side: planted_window(self.u, pattern), self.other: planted_window(self.u - 0.5, pattern)}
+        self.yaw_sign = self._yaw_signs(model)
+        self.d2 = _second_difference(n)
+
+    def _yaw_signs(self, model) -> dict[str, float]:
+        """Sign of d(foot yaw)/d(hip rotation) for each leg at the neutral pose (the left axis is mirrored)."""
+        out = {}
+        base = full_coordinates(model, {}, 1)
+        for k, s in enumerate(self.bodies):
+            pert = base.copy()
+            pert[0, model.coordinate_index(f"hip_rotation_{s[-1]}")] += 1e-4
+            r0 = poses_in_pelvis(model, base, self.bodies)[0][:, k]
+            r1 = poses_in_pelvis(model, pert, self.bodies)[0][:, k]
+            out[s[-1]] = float(np.sign(foot_yaw(WORLD_FROM_OPENSIM @ r1) - foot_yaw(WORLD_FROM_OPENSIM @ r0))[0])
+        return out
+
+    # ------------------------------------------------------------------ kinematics
+    def coords(self, x: np.ndarray) -> np.ndarray:
+        named = {}
+        for s, shift in ((self.side, 0.0), (self.other, 0.5)):
+            for name in LEG_CURVES:
+                named[f"{name}_{s}"] = np.radians(self.pattern.leg[name](self.u - shift))
+            for j, name in enumerate(CORRECTED):
+                named[f"{name}_{s}"] = named[f"{name}_{s}"] + self.b[s] @ x[j]
+        coords = full_coordinates(self.model, named, self.n)
+        return coords + self.flat_foot_fix(coords)
+
+    def flat_foot_fix(self, coords: np.ndarray) -> np.ndarray:
+        """Ankle and hip-rotation changes that keep each stance foot from turning on the floor.
+
+        Pitch is held at zero in mid-stance (foot flat; ankle), yaw at its stance mean through the whole stance
+        (hip rotation): a foot in contact does not spin about its contact point. Both smoothly windowed.
+        """
+        fix = np.zeros_like(coords)
+        for _ in range(4):
+            rot, _pos = poses_in_pelvis(self.model, coords + fix, self.bodies)
+            for k, s in enumerate(self.bodies):
+                sd = s[-1]
+                world_from_calcn = self.rp @ rot[:, k]
+                psi = foot_pitch(world_from_calcn)
+                fix[:, self.model.coordinate_index(f"ankle_angle_{sd}")] -= psi * self.flat[sd]
+                yaw = np.unwrap(foot_yaw(world_from_calcn))
+                w = self.planted[sd]
+                ref = np.sum(w * yaw) / np.sum(w)
+                fix[:, self.model.coordinate_index(f"hip_rotation_{sd}")] -= (yaw - ref) * w * self.yaw_sign[sd]
+        return fix
+
+    def stance_frames(self, s: str) -> np.ndarray:
+        start = 0 if s == self.side else self.half
+        return (start + np.arange(self.n_st + 1)) % self.n
+
+    def evaluate(self, x: np.ndarray) -> _Eval:
+        coords = self.coords(x)
+        rot, pos, com = poses_in_pelvis(self.model, coords, self.bodies, with_com=True)
+        feet = {}
+        for k, s in enumerate(self.bodies):
+            sd = s[-1]
+            idx = self.stance_frames(sd)
+            world_from_calcn = self.rp[idx] @ rot[idx, k]
+            c, calcn_pos = roll(self.soles[sd], world_from_calcn, np.zeros(2))
+            pel = calcn_pos - np.einsum("nij,nj->ni", self.rp[idx], pos[idx, k])
+            feet[sd] = (idx, pel, c, calcn_pos, world_from_calcn)
+        return _Eval(coords, feet, np.einsum("nij,nj->ni", self.rp, com))
+
+    def mismatch(self, ev: _Eval) -> tuple[np.ndarray, np.ndarray]:
+        """Double-support disagreements e1 (studied leg leading) and e2 (other leading), each (n_ds, 3)."""
+        ps, po = ev.feet[self.side][1], ev.feet[self.other][1]
+        return ps[self.ds] - po[self.ds + self.half], po[self.ds] - ps[self.ds + self.half]
+
+    def footprints(self, ev: _Eval) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(studied footprint, other's previous footprint, other's footprint) [m]; studied one at the origin."""
+        e1, e2 = self.mismatch(ev)
+        horiz = np.array([1.0, 1.0, 0.0])
+        return np.zeros(3), e1.mean(axis=0) * horiz, -e2.mean(axis=0) * horiz
+
+    def _per_frame(self, ev: _Eval, s: str, values: np.ndarray, prints) -> np.ndarray:
+        """Scatter a stance-frame quantity (relative to the footprint) to world, (n, 3), zero in swing."""
+        out = np.zeros((self.n, 3))
+        idx = ev.feet[s][0]
+        if s == self.side:
+            out[idx] = prints[0] + values
+        else:
+            first = idx < self.half  # the other foot's stance that wraps into the start of this cycle
+            out[idx[first]] = prints[1] + values[first]
+            out[idx[~first]] = prints[2] + values[~first]
+        return out
+
+    def pelvis(self, ev: _Eval) -> tuple[np.ndarray, np.ndarray]:
+        """World pelvis position (n, 3) blended from the foot-based positions, and the stride vector (3,)."""
+        prints = self.footprints(ev)
+        w = self.weight[:, None]
+        ps = self._per_frame(ev, self.side, ev.feet[self.side][1], prints)
+        po = self._per_frame(ev, self.other, ev.feet[self.other][1], prints)
+        return w * ps + (1.0 - w) * po, prints[2] - prints[1]
+
+    def cop_path(self, ev: _Eval) -> np.ndarray:
+        """[m] (n, 3) design centre of pressure: heel -> toe along each stance foot, load-weighted."""
+        prints = self.footprints(ev)
+        out = []
+        for s in (self.side, self.other):
+            idx, _pel, _c, calcn_pos, world_from_calcn = ev.feet[s]
+            sole = self.soles[s]
+            heel = np.einsum("nij,j->ni", world_from_calcn, np.array([sole.heel[0], sole.heel[1], sole.z]))
+            toe = np.einsum("nij,j->ni", world_from_calcn, np.array([sole.toe[0], sole.toe[1], sole.z]))
+            lam = np.linspace(0.0, 1.0, idx.size)[:, None]
+            out.append(self._per_frame(ev, s, calcn_pos + heel + lam * (toe - heel), prints))
+        w = self.weight[:, None]
+        return w * out[0] + (1.0 - w) * out[1]
+
+    # ------------------------------------------------------------------ residuals and Jacobians
+    def residual(self, x: np.ndarray):
+        ev = self.evaluate(x)
+        e1, e2 = self.mismatch(ev)
+        pelvis, stride = self.pelvis(ev)
+        period = float(np.linalg.norm(stride[:2]) / self.pattern.speed)
+        dt = period / self.n
+        com = pelvis + ev.com_offset
+        drift = com - np.outer(self.u, stride)
+        acc = self.d2 @ drift / dt**2
+        omega2 = (GRAVITY + acc[:, 2]) / com[:, 2]
+        # horizontal: the periodic CoM path that obeys the pendulum about the design CoP path exactly,
+        # (D2 / dt^2 - omega^2) drift* = -omega^2 (cop - stride u), and the distance of the CoM from it
+        target = np.linalg.solve(self.d2 / dt**2 - np.diag(omega2),
+                                 -omega2[:, None] * (self.cop_path(ev)[:, :2] - np.outer(self.u, stride[:2])))
+        horizontal = drift[:, :2] - target
+        vertical = acc[:, 2] - self.vertical_target()
+        w_ds = W_DS / np.sqrt(2 * self.ds.size)
+        w_dyn = W_DYN / np.sqrt(self.n)
+        w_pos = W_POS / np.sqrt(self.n)
+        length = float(np.linalg.norm(stride[:2]))
+        r = np.concatenate([np.concatenate([_offset_free(e1).ravel(), _offset_free(e2).ravel()]) * w_ds,
+                            (horizontal * W_AXES[:2]).ravel() * w_pos, vertical * w_dyn,
+                            [W_STRIDE * (length - self.pattern.stride_length)], self.reg * x.ravel()])
+        dyn = np.column_stack([acc[:, :2] - omega2[:, None] * (com[:, :2] - self.cop_path(ev)[:, :2]), vertical])
+        aux = dict(ev=ev, dt=dt, omega2=omega2, w_ds=w_ds, w_dyn=w_dyn, w_pos=w_pos, period=period, stride=stride,
+                   pelvis=pelvis, mismatch=max(np.abs(_offset_free(e1)).max(), np.abs(_offset_free(e2)).max()),
+                   dyn_rms=float(np.sqrt(np.mean(dyn**2))))
+        return r, aux
+
+    def vertical_target(self) -> np.ndarray:
+        """[m/s^2] (n,) target vertical CoM acceleration: g A cos(4 pi (u - u_ds)), lowest CoM mid double support.
+
+        Total vertical ground force ``BW (1 + A cos ...)``: the textbook double hump under each foot (Perry ch. 19,
+        Winter ch. 5: peaks ~1.1-1.2 BW slow, ~1.3 BW fast; mid-stance valley ~0.8 / ~0.65 BW).
+        """
+        u_ds = 0.5 * (self.pattern.stance - 0.5)
+        return GRAVITY * self.pattern.vertical_amplitude * np.cos(4.0 * np.pi * (self.u - u_ds))
+
+    @property
+    def reg(self) -> np.ndarray:
+        per = W_REG * np.sqrt(np.concatenate([[1.0], np.repeat(np.arange(1, ORDER + 1) ** 2, 2)]))
+        return np.tile(per, len(CORRECTED))
+
+    def jacobian(self, aux) -> np.ndarray:
+        """Gauss-Newton Jacobian by finite differences of the leg kinematics (contact points held on the soles,
+        CoP path held), with the flat-foot ankle fix and the CoM's dependence on the joints included."""
+        ev = aux["ev"]
+        coords = ev.coords
+        nj = len(CORRECTED)
+        ja = CORRECTED.index("ankle_angle")
+        c_of = {}
+        for s in (self.side, self.other):
+            idx, _, c = ev.feet[s][:3]
+            lookup = np.zeros(self.n, int)
+            lookup[idx] = np.arange(idx.size)
+            c_of[s] = c[lookup]
+
+        def probe(q):
+            rot, pos, com = poses_in_pelvis(self.model, q, self.bodies, with_com=True)
+            out = {}
+            for k, b in enumerate(self.bodies):
+                s = b[-1]
+                out[s] = (pos[:, k] + np.einsum("nij,nj->ni", rot[:, k], c_of[s]), foot_pitch(self.rp @ rot[:, k]))
+            return out, com
+
+        base, com0 = probe(coords)
+        dp, dcom = {}, np.zeros((self.n, 3, nj * (2 * ORDER + 1)))
+        for s in (self.side, self.other):
+            dg, dpsi, dc = np.zeros((self.n, 3, nj)), np.zeros((self.n, nj)), np.zeros((self.n, 3, nj))
+            for j, name in enumerate(CORRECTED):
+                pert = coords.copy()
+                pert[:, self.model.coordinate_index(f"{name}_{s}")] += _FD
+                got, com = probe(pert)
+                dg[:, :, j] = (got[s][0] - base[s][0]) / _FD
+                dpsi[:, j] = (got[s][1] - base[s][1]) / _FD
+                dc[:, :, j] = (com - com0) / _FD
+            # the flat-foot fix moves the ankle by -flat * dpsi/dpsi_ankle per unit of any other joint
+            f = self.flat[s]
+            chain = np.zeros((self.n, nj, nj))  # d q_total / d q_curve
+            chain[:, np.arange(nj), np.arange(nj)] = 1.0
+            chain[:, ja, :] -= (f / dpsi[:, ja])[:, None] * dpsi
+            dg, dc = np.einsum("nij,njk->nik", dg, chain), np.einsum("nij,njk->nik", dc, chain)
+            basis = self.b[s][:, None, None, :]
+            dp[s] = ((-np.einsum("nij,njk->nik", self.rp, dg))[:, :, :, None] * basis).reshape(self.n, 3, -1)
+            dcom += (np.einsum("nij,njk->nik", self.rp, dc)[:, :, :, None] * basis).reshape(self.n, 3, -1)
+        e1 = dp[self.side][self.ds] - dp[self.other][self.ds]
+        e2 = dp[self.other][self.ds + self.half] - dp[self.side][self.ds + self.half]
+        jm = np.stack([e1, e2])
+        horiz = np.array([1.0, 1.0, 0.0])[:, None]
+        mean1, mean2 = e1.mean(axis=0) * horiz, e2.mean(axis=0) * horiz
+        jm[:, :, :2] -= jm[:, :, :2].mean(axis=1, keepdims=True)
+        offs = np.where((self.u < 0.5)[:, None, None], mean1[None], -mean2[None])
+        w = self.weight[:, None, None]
+        dpel = w * dp[self.side] + (1.0 - w) * (dp[self.other] + offs)
+        ddrift = dpel + dcom - self.u[:, None, None] * (-mean2 - mean1)[None]
+        dacc_z = self.d2 @ ddrift[:, 2] / aux["dt"] ** 2
+        stride = aux["stride"] * np.array([1.0, 1.0, 0.0])
+        dlength = (stride / np.linalg.norm(stride)) @ (-mean2 - mean1)
+        return np.vstack([jm.reshape(-1, jm.shape[-1]) * aux["w_ds"],
+                          (ddrift[:, :2] * W_AXES[None, :2, None]).reshape(-1, ddrift.shape[-1]) * aux["w_pos"],
+                          dacc_z * aux["w_dyn"],
+                          W_STRIDE * dlength[None], np.diag(self.reg)])
+
+
+def solve_stride(model, pattern: GaitPattern, side: str = "r", *, n: int = 600,
+                 iterations: int = 12) -> StrideSolution:
+    """Levenberg-Marquardt on :meth:`Stride.residual` from zero corrections (see the module docstring)."""
+    st = Stride(model, pattern, side, n)
+    x = np.zeros((len(CORRECTED), 2 * ORDER + 1))
+    r, aux = st.residual(x)
+    damping = 1e-3
+    for _ in range(iterations):
+        jac = st.jacobian(aux)
+        jtj = jac.T @ jac
+        for _try in range(8):  # accept only steps that lower the cost
+            step = -np.linalg.solve(jtj + damping * np.diag(np.diag(jtj)), jac.T @ r)
+            r_new, aux_new = st.residual(x + step.reshape(x.shape))
+            if r_new @ r_new < r @ r:
+                x, r, aux = x + step.reshape(x.shape), r_new, aux_new
+                damping = max(damping / 3.0, 1e-7)
+                break
+            damping *= 10.0
+        else:
+            break
+        if np.abs(step).max() < 1e-6:
+            break
+    return StrideSolution(st.u, aux["ev"].coords, aux["pelvis"], st.rp, aux["stride"], aux["period"], side,
+                          st.other, st.weight, float(aux["mismatch"]), aux["dyn_rms"])
