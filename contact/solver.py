@@ -295,9 +295,12 @@ def solve_frame(
 ) -> FrameSolution:
     """Solve one frame for the 3-D head translation. force [N] (3,) on the head, pushing it into the socket.
 
-    Returns status ZERO_LOAD (zero pressures) for |F| == 0, FAILED when max_iter or the line search run out.
-    Raises LoadError (naming ``frame``) for a non-finite force or when the converged overlap reaches the layer
-    thickness somewhere (the head would pass through the layer).
+    Returns status ZERO_LOAD (zero pressures) for |F| == 0, FAILED when max_iter or the line search run out
+    (e.g. a load too far off the cup axis, with which the frictionless head slides out over the rim); a FAILED
+    frame reports the iterate with the smallest residual it visited. Raises LoadError (naming ``frame``) for a
+    non-finite force or when the overlap reaches the layer thickness (the head would pass through the layer):
+    at the solution, or where the solver stalls against the full thickness with the head still in the socket
+    (within two layer thicknesses of the concentric position).
     """
     where = f"frame {frame}" if frame is not None else "frame"
     force = np.asarray(force, dtype=float).reshape(3)
@@ -310,6 +313,7 @@ def solve_frame(
         return summarise_frame(bed, np.zeros(n), x, d, force, iterations=0, status=SolveStatus.ZERO_LOAD)
     fmag = float(np.linalg.norm(force))
     st = _evaluate(bed, gap, law, force, x, rotation)
+    best = st
     hmax = float(bed.thickness.max())
     status, it = SolveStatus.FAILED, 0
     for it in range(1, max_iter + 1):
@@ -345,15 +349,23 @@ def solve_frame(
         if not accepted:
             break
         st = tr
+        if st.rn < best.rn:
+            best = st
     else:
         if st.rn <= tol * fmag:
             status = SolveStatus.CONVERGED
-    if np.any(st.d >= bed.thickness) or (status == SolveStatus.FAILED and st.strain > 0.9):
+    if status == SolveStatus.FAILED:
+        through = st.strain > 0.9 and float(np.linalg.norm(st.x)) <= 2.0 * hmax  # else: the head left the socket
+    else:
+        through = bool(np.any(st.d >= bed.thickness))
+    if through:
         i = int(np.argmax(st.d / bed.thickness))
         raise LoadError(
             f"{where}: |F| = {fmag:.6g} N pushes the head through the layer (overlap {st.d[i]:.4g} m >= "
             f"thickness {bed.thickness[i]:.4g} m at spring {i}); reduce the load or use a thicker/stiffer layer"
         )
+    if status == SolveStatus.FAILED:
+        st = best
     p = np.zeros(n)
     p[st.idx] = st.pa / bed.areas[st.idx]
     return summarise_frame(bed, p, st.x, st.d, force, gradient_sum=-(st.jt @ st.pa), iterations=it, status=status)

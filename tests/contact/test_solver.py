@@ -82,6 +82,37 @@ def test_cosine_law_zero_clearance(zero10k):
     assert s.cop_angle < 1e-3 and np.linalg.norm(s.centre_of_pressure) == pytest.approx(bed.design_radius)
 
 
+def test_cosine_law_on_an_uneven_mesh_and_the_area_weighted_mean():
+    """Trap 4 on a deliberately uneven mesh: faces within 45 deg of the pole subdivided twice (face areas vary
+    21x, the small ones where the pressure is high). Zero clearance, axial load: the cosine law still holds face
+    by face (1 % of p0), the area-weighted mean is p0/2 (1 %), while the plain mean over faces reads > 40 % high
+    (58 % here), so the test tells the two means apart."""
+    import trimesh
+
+    from contact.liner import spherical_areas
+    from contact.mesh import hemisphere_mesh, project_to_sphere
+
+    R = 0.014
+    v, f = hemisphere_mesh(4000)
+    for _ in range(2):
+        c = v[f].mean(axis=1)
+        near_pole = np.flatnonzero(c[:, 2] / np.linalg.norm(c, axis=1) > np.cos(np.radians(45.0)))
+        v, f = trimesh.remesh.subdivide(v, f, face_index=near_pole)
+    v = R * v / np.linalg.norm(v, axis=1)[:, None]
+    points, normals = project_to_sphere(v[f].mean(axis=1), np.zeros(3), R)
+    areas = spherical_areas(v, f, np.zeros(3), R)
+    assert areas.max() / areas.min() > 10 and areas.sum() == pytest.approx(2 * np.pi * R**2, rel=1e-12)
+    rim = (np.abs(v[f][:, :, 2]) < 1e-12).any(axis=1)
+    bed = SpringBed(points, normals, areas, np.full(len(f), 9e-3), rim, radius=R)
+    s = solve_frame(bed, SphereGap.for_bed(bed, R), LAW, [0.0, 0.0, F])
+    p0 = 3 * F / (2 * np.pi * R**2)
+    assert s.status == SolveStatus.CONVERGED and s.residual <= 1e-10 and s.contact_fraction == 1.0
+    np.testing.assert_allclose(s.pressure, p0 * np.cos(polar(bed)), atol=0.01 * p0)
+    assert s.peak_pressure == pytest.approx(p0, rel=0.01)
+    assert s.mean_pressure == pytest.approx(p0 / 2, rel=0.01)
+    assert s.pressure.mean() > 1.4 * p0 / 2  # what an unweighted mean would report
+
+
 def test_clearance_cap(clear10k):
     """Radial clearance c: cap cos(gamma) >= m = c/T, F = (pi Rc^2 k T/3)(1-m)^2(2+m), peak k(T-c),
     area 2 pi Rc^2 (1-m), mean = peak/2 (small-displacement closed form; areas on the cup sphere Rc -- the
@@ -98,6 +129,8 @@ def test_clearance_cap(clear10k):
     assert s.contact_area == pytest.approx(2 * np.pi * Rc**2 * (1 - m), rel=0.03)
     assert s.mean_pressure == pytest.approx(s.peak_pressure / 2, rel=0.01)
     assert s.displacement[2] == pytest.approx(T, rel=0.01)
+    assert s.max_overlap == pytest.approx(T - c, rel=0.01)  # at the pole: peak / k
+    assert s.contact_fraction == pytest.approx(s.contact_area / (2 * np.pi * Rc**2), rel=1e-12)  # the hemisphere
     edge = polar(clear10k.bed)[s.pressure > 0].max()
     assert edge == pytest.approx(np.arccos(m), abs=np.radians(1.5))
     Tx, peak_x, _, area_x, d = exact_oracle(LAW, F, R, Rc, h)
@@ -298,6 +331,21 @@ def test_generic_overlap_model_path(clear10k):
     np.testing.assert_allclose(a.pressure, b.pressure, rtol=1e-9, atol=1e-9 * b.peak_pressure.max())
     assert a.residual.max() <= 1e-10
     assert any(r is not None and np.array_equal(r, rots[1]) for r in plain.seen)
+
+
+def test_load_grazing_the_rim_is_a_failed_frame_not_a_through_the_layer_error(clear10k):
+    """84-88 deg from the pole (still into the cup) the frictionless head slides out over the rim (> 0.1 mm out of
+    the cup, 0.05 mm clearance) and no equilibrium is found. That is a FAILED frame reporting its best iterate
+    (finite, residual > 1e-3, pressures within the linear law's range), not a LoadError claiming the load
+    pushes the head through the 9 mm layer (overlaps there stay < 0.3 mm); 80 deg still converges."""
+    bed, gap = clear10k.bed, clear10k.gap()
+    t = np.radians(np.array([80.0, 84.0, 86.0, 88.0]))
+    forces = F * np.column_stack([np.sin(t), np.zeros(4), np.cos(t)])
+    s = solve_history(bed, gap, LAW, forces)
+    assert s.statuses() == [SolveStatus.CONVERGED] + 3 * [SolveStatus.FAILED]
+    assert s.residual[0] <= 1e-10 and np.all(s.residual[1:] > 1e-3)
+    assert np.all(np.isfinite(s.pressure)) and np.all(s.max_overlap < 3e-4)
+    assert np.all(s.displacement[1:, 2] < -1e-4)  # the head centre has left the cup (by more than c)
 
 
 def test_load_out_of_the_cup_fails_honestly(clear10k):
