@@ -135,15 +135,19 @@ class ContactSeries:
         return list(cols), np.column_stack(list(cols.values()))
 
     def summary(self) -> dict[str, float]:
-        """Whole-history maxima (SI): peak pressure, peak contact area, max residual, edge-loaded frame count."""
+        """Whole-history maxima (SI) over the CONVERGED frames (a FAILED frame's pressures are not an
+        equilibrium): peak pressure and its frame (NaN without any), peak contact area, edge-loaded frame count;
+        max_residual and failed_frames over all frames."""
         ok = self.status == SolveStatus.CONVERGED
+        peak = np.where(ok, self.peak_pressure, -np.inf)
         return {
-            "peak_pressure": float(self.peak_pressure.max(initial=0.0)),
-            "peak_frame": float(np.argmax(self.peak_pressure)) if self.n_frames else float("nan"),
-            "max_contact_area": float(self.contact_area.max(initial=0.0)),
+            "peak_pressure": float(self.peak_pressure[ok].max(initial=0.0)),
+            "peak_frame": float(np.argmax(peak)) if ok.any() else float("nan"),
+            "max_contact_area": float(self.contact_area[ok].max(initial=0.0)),
             "max_residual": float(self.residual.max(initial=0.0)),
-            "edge_loaded_frames": float(self.edge_loading.sum()),
+            "edge_loaded_frames": float((self.edge_loading & ok).sum()),
             "converged_frames": float(ok.sum()),
+            "failed_frames": float((self.status == SolveStatus.FAILED).sum()),
         }
 
 

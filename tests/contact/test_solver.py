@@ -346,6 +346,9 @@ def test_load_grazing_the_rim_is_a_failed_frame_not_a_through_the_layer_error(cl
     assert s.residual[0] <= 1e-10 and np.all(s.residual[1:] > 1e-3)
     assert np.all(np.isfinite(s.pressure)) and np.all(s.max_overlap < 3e-4)
     assert np.all(s.displacement[1:, 2] < -1e-4)  # the head centre has left the cup (by more than c)
+    summary = s.summary()  # history maxima come from the converged frames only
+    assert summary["peak_pressure"] == s.peak_pressure[0] and summary["peak_frame"] == 0.0
+    assert summary["converged_frames"] == 1.0 and summary["failed_frames"] == 3.0
 
 
 def test_load_out_of_the_cup_fails_honestly(clear10k):
