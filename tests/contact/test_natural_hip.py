@@ -212,3 +212,28 @@ def test_model_mesh_faces_carry_the_springs():
     u = model.bed.points / np.linalg.norm(model.bed.points, axis=1)[:, None]
     assert model.faces.shape[0] == model.n_springs
     assert np.allclose(c / np.linalg.norm(c, axis=1)[:, None], u, atol=1e-12)
+
+
+def test_left_hip_with_mirrored_force_and_rotations_equals_the_right():
+    """cartilage_contact_history mirrors a left hip into the hip frame: force z -> -z and pelvis_from_femur
+    conjugated by the mirror (M R M). With a femoral thickness map that is not rotation invariant the head
+    rotation changes the answer, and the mirrored left input reproduces the right one exactly (1e-12)."""
+    from contact.cartilage import cartilage_contact_history
+
+    def thick(u):
+        return 1.7e-3 + 0.3e-3 * (u @ np.array([0.6, 0.8, 0.0]))
+
+    model = build_natural_cartilage(NaturalHip(femoral_thickness_m=thick), n_faces=3000)
+    ang = np.radians([25.0, -15.0])
+    rz = np.stack([[[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]] for a in ang])
+    rx = np.array([[1, 0, 0], [0, np.cos(0.3), -np.sin(0.3)], [0, np.sin(0.3), np.cos(0.3)]])
+    pelvis_from_femur = rz @ rx  # flexion plus adduction: not symmetric under the z mirror
+    on_head = np.array([[60.0, -1700.0, 280.0], [-40.0, -1200.0, 200.0]])
+    right = cartilage_contact_history(on_head, model=model, rotations=pelvis_from_femur).contact
+    neutral = cartilage_contact_history(on_head, model=model).contact
+    assert np.abs(right.peak_pressure / neutral.peak_pressure - 1).max() > 1e-3  # the rotation matters
+    M = np.diag([1.0, 1.0, -1.0])
+    left = cartilage_contact_history(on_head @ M, model=model, rotations=M @ pelvis_from_femur @ M, side="l").contact
+    assert np.all(right.status == 0) and np.all(left.status == 0)
+    np.testing.assert_allclose(left.pressure, right.pressure, rtol=1e-12, atol=1e-12 * right.peak_pressure.max())
+    np.testing.assert_allclose(left.displacement, right.displacement, rtol=0, atol=1e-15)
