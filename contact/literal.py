@@ -35,6 +35,9 @@ def solve_frame_1d(bed, gap, law, force, *, overlap: str = "load", frame: int | 
         return summarise_frame(bed, np.zeros(n), np.zeros(3), d, force, status=SolveStatus.ZERO_LOAD)
     e = force / fmag
     proj = -(bed.normals @ e)
+    if not np.any(proj > 0.0):
+        raise LoadError(f"{where}: the load {force.tolist()} N points out of the bearing (no spring faces it); "
+                        "the 1-D literal method has no equilibrium")
 
     def overlaps(T):
         x = T * e

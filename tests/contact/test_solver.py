@@ -203,6 +203,8 @@ def test_edge_loading(clear10k):
         lit = solve_history(bed, gap, LAW, load[None], method=method)
         assert lit.residual[0] > 0.05
         assert lit.peak_pressure[0] < 0.95 * s.peak_pressure
+        with pytest.raises(LoadError, match="frame 0: the load .* points out of the bearing"):
+            solve_history(bed, gap, LAW, np.array([[0.0, 0.0, -F]]), method=method)  # straight out of the cup
 
 
 def test_literal_bias():
