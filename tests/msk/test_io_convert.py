@@ -6,6 +6,7 @@ import warnings
 
 import numpy as np
 import pytest
+from opensim_child import opensim_or_child
 
 from msk.errors import MotionFormatError
 from msk.io.convert import (
@@ -279,8 +280,10 @@ def test_reference_gait2392_files_are_refused_for_myoleg_but_readable(reference_
 
 
 @pytest.mark.reference
-def test_pelvis_and_grf_match_opensim(reference_dir, tmp_path):
-    osim = pytest.importorskip("opensim", exc_type=ImportError)  # its bundled casadi clashes with ours
+def test_pelvis_and_grf_match_opensim(reference_dir, tmp_path, request):
+    osim = opensim_or_child(request)  # a fresh interpreter when casadi is already loaded
+    if osim is None:
+        return
     osim.Logger.setLevelString("error")
     d = reference_dir / "subject01_walk"
     with pytest.warns(MotionWarning):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from opensim_child import opensim_or_child
 
 from msk.errors import MotionFormatError
 from msk.io.external_loads import ExternalForceSpec, read_external_loads, write_external_loads
@@ -88,8 +89,10 @@ def test_reference_files(reference_dir, xml, ident_r):
     assert spec.datafile is not None and spec.datafile.is_file()
 
 
-def test_opensim_opens_our_file(tmp_path):
-    osim = pytest.importorskip("opensim", exc_type=ImportError)  # its bundled casadi clashes with ours
+def test_opensim_opens_our_file(tmp_path, request):
+    osim = opensim_or_child(request)  # a fresh interpreter when casadi is already loaded
+    if osim is None:
+        return
     p = tmp_path / "el.xml"
     write_external_loads(p, [ExternalForceSpec("r", "calcn_r", "ground", "ground", "r_force_v", "r_force_p",
                                                "r_torque_")], "grf.mot")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from opensim_child import opensim_or_child
 
 from msk.errors import MotionFormatError
 from msk.io.opensim import OpenSimTable, read_opensim_table, write_opensim_table
@@ -132,8 +133,10 @@ def test_reads_every_reference_table(reference_dir, name):
     assert n_cols == len(t.labels) + 1
 
 
-def test_opensim_reads_our_table(tmp_path):
-    osim = pytest.importorskip("opensim", exc_type=ImportError)  # its bundled casadi clashes with ours
+def test_opensim_reads_our_table(tmp_path, request):
+    osim = opensim_or_child(request)  # a fresh interpreter when casadi is already loaded
+    if osim is None:
+        return
     time = np.linspace(0.0, 1.0, 11)
     data = np.column_stack([np.sin(time), 1e3 * np.cos(time)])
     p = tmp_path / "ours.mot"

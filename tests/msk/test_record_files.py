@@ -36,7 +36,7 @@ def test_sto_round_trip_bit_exact_and_header(tmp_path, table):
 
 def test_sto_opens_with_the_project_opensim_reader(tmp_path, table):
     """Two readers must agree: the msk.io OpenSim table reader parses what tables.write_sto writes."""
-    opensim = pytest.importorskip("msk.io.opensim")
+    from msk.io import opensim  # the project's own reader: always present, never a reason to skip
     time, names, values = table
     values = np.nan_to_num(values)  # that reader refuses NaN (motion input must be complete)
     t = opensim.read_opensim_table(write_sto(tmp_path / "t.sto", time, names, values))
