@@ -179,11 +179,9 @@ class LogLaw(_StrainLaw):
 
 
 @dataclass(frozen=True)
-class SecantStiffeningLaw(_StrainLaw):
-    """P = E' eps / (1 - alpha eps): the cartilage paper's K_i = E'(S/h)/c_i read as a secant stiffness.
-
-    Singular at eps = 1/alpha; continued linearly beyond eps_lin / alpha.
-    """
+class _StiffeningBase(_StrainLaw):
+    """Shared parameters of the stiffening readings of the cartilage paper's factor c = alpha eps: singular at
+    eps = 1/alpha, continued linearly beyond eps_lin / alpha."""
 
     E: float = 10e6
     nu: float = 0.43
@@ -203,6 +201,14 @@ class SecantStiffeningLaw(_StrainLaw):
 
     def _cut(self):
         return self.eps_lin / self.alpha
+
+
+@dataclass(frozen=True)
+class SecantStiffeningLaw(_StiffeningBase):
+    """P = E' eps / (1 - alpha eps): the cartilage paper's K_i = E'(S/h)/c_i read as a secant stiffness.
+
+    Singular at eps = 1/alpha; continued linearly beyond eps_lin / alpha.
+    """
 
     def _p(self, e):
         return self.modulus * e / (1.0 - self.alpha * e)
@@ -215,30 +221,11 @@ class SecantStiffeningLaw(_StrainLaw):
 
 
 @dataclass(frozen=True)
-class TangentStiffeningLaw(_StrainLaw):
+class TangentStiffeningLaw(_StiffeningBase):
     """P = -(E'/alpha) ln(1 - alpha eps): tangent modulus E'/(1 - alpha eps) (the paper's factor as a tangent).
 
     alpha = 1 is the log law. Singular at eps = 1/alpha; continued linearly beyond eps_lin / alpha.
     """
-
-    E: float = 10e6
-    nu: float = 0.43
-    alpha: float = 1.25
-    eps_lin: float = 0.9
-
-    def __post_init__(self):
-        confined_modulus(self.E, self.nu)
-        if not self.alpha > 0.0:
-            raise GeometryError(f"alpha must be > 0, got {self.alpha!r}")
-        if not 0.0 < self.eps_lin < 1.0:
-            raise GeometryError(f"eps_lin must lie in (0, 1), got {self.eps_lin!r}")
-
-    @property
-    def modulus(self) -> float:
-        return confined_modulus(self.E, self.nu)
-
-    def _cut(self):
-        return self.eps_lin / self.alpha
 
     def _p(self, e):
         return -(self.modulus / self.alpha) * np.log1p(-self.alpha * e)
