@@ -225,7 +225,8 @@ def load_motion(args, model):
 
         in_degrees = {"auto": None, "yes": True, "no": False}[args.in_degrees]
         return load_opensim_motion(args.kinematics, args.grf, args.external_loads, in_degrees=in_degrees,
-                                   time_range=None if args.time_range is None else tuple(args.time_range))
+                                   time_range=None if args.time_range is None else tuple(args.time_range),
+                                   unknown_coordinates="drop" if args.ignore_unknown_coordinates else "error")
     from .motions import builtin_motion
 
     return builtin_motion(args.motion, side=args.side, n_frames=args.frames, model=model)

@@ -55,6 +55,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--external-loads", type=Path, help="OpenSim ExternalLoads .xml naming the --grf columns")
     s.add_argument("--in-degrees", choices=("auto", "yes", "no"), default="auto",
                    help="override the file's inDegrees header (auto: header, checked against joint ranges)")
+    s.add_argument("--ignore-unknown-coordinates", action="store_true",
+                   help="drop --kinematics columns that are no coordinate of the model (default: refuse them)")
     s.add_argument("--time-range", type=float, nargs=2, metavar=("START", "END"), help="crop the files [s]")
     s.add_argument("--side", choices=("r", "l"), default="r", help="studied hip (r)")
     s.add_argument("--frames", type=_positive(int), default=201, help="frames per built-in motion (201)")

@@ -40,6 +40,7 @@ __all__ = [
     "opensim_pelvis_angles",
     "motion_from_opensim",
     "load_opensim_motion",
+    "KNOWN_ABSENT_COORDINATES",
     "opensim_tables_from_motion",
     "write_opensim_motion",
 ]
@@ -58,6 +59,15 @@ MYOLEG_RANGES = MappingProxyType({f"{c}_{s}": (math.radians(lo), math.radians(hi
 #: How far [rad] data may leave a model range before import refuses them (IK results overshoot a little).
 RANGE_MARGIN_RAD = math.radians(10.0)
 PELVIS_COORDINATES = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz")
+#: Coordinates of the OpenSim model family MyoLeg comes from (Rajagopal 2016, Lai-Uhlrich 2023, Gait2392) that
+#: MyoLeg has no joint for (rigid torso, no arms, patella driven by the knee): dropped with a warning. Any other
+#: column is an unknown coordinate (a typo or another model's) and refused unless ``unknown_coordinates="drop"``.
+KNOWN_ABSENT_COORDINATES = frozenset(
+    ["lumbar_extension", "lumbar_bending", "lumbar_rotation"]
+    + [f"{c}_{s}" for s in _SIDES for c in ("arm_flex", "arm_add", "arm_rot", "elbow_flex", "pro_sup", "wrist_flex",
+                                              "wrist_dev", "knee_angle_beta")]
+    + [f"knee_angle_{s}_beta" for s in _SIDES]
+)
 #: |angle| above this [rad] is no human joint angle: the file is in degrees (or corrupt).
 _MAX_ANGLE_RAD = 3.5
 _UNBOUNDED = ("pelvis_rotation",)  # heading: any value is possible when the subject turns
@@ -219,7 +229,7 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
                         model_coordinates: tuple[str, ...] = MYOLEG_COORDINATES,
                         model_bodies: tuple[str, ...] = MYOLEG_BODIES,
                         coordinate_ranges: Mapping[str, tuple[float, float]] | None = MYOLEG_RANGES,
-                        name: str | None = None) -> Motion:
+                        name: str | None = None, unknown_coordinates: str = "error") -> Motion:
     """Build a :class:`Motion` (world frame, SI) from OpenSim tables. See :func:`load_opensim_motion`."""
     if (grf is None) != (external_loads is None):
         raise MotionFormatError("ground reactions need both the GRF table and the ExternalLoads file that names "
@@ -229,6 +239,17 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
     kept = [c for c in model_coordinates if c in labels]
     pelvis_present = [c for c in PELVIS_COORDINATES if c in labels]
     dropped = [c for c in labels if c not in model_coordinates and c not in PELVIS_COORDINATES]
+    if unknown_coordinates not in ("error", "drop"):
+        raise ValueError(f"unknown_coordinates must be 'error' or 'drop', got {unknown_coordinates!r}")
+    unknown = [c for c in dropped if c not in KNOWN_ABSENT_COORDINATES]
+    if unknown and unknown_coordinates == "error":
+        raise MotionFormatError(
+            f"unknown coordinate(s) {unknown}: neither the model's "
+            f"({', '.join(model_coordinates + PELVIS_COORDINATES)}) nor a known coordinate of the "
+            "Rajagopal/Gait2392 family that the model lacks; fix the names, or drop them with "
+            "unknown_coordinates='drop' (CLI: --ignore-unknown-coordinates)",
+            path=kinematics.path, line=kinematics.first_data_line - 1 if kinematics.first_data_line else None,
+            column=unknown[0])
     absent = [c for c in model_coordinates if c not in labels] + [c for c in PELVIS_COORDINATES if c not in labels]
     data, _ = _angles_to_rad(kinematics, in_degrees, kept + pelvis_present)
     if coordinate_ranges is not None:
@@ -287,7 +308,7 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
                         model_coordinates: tuple[str, ...] = MYOLEG_COORDINATES,
                         model_bodies: tuple[str, ...] = MYOLEG_BODIES,
                         coordinate_ranges: Mapping[str, tuple[float, float]] | None = MYOLEG_RANGES,
-                        name: str | None = None) -> Motion:
+                        name: str | None = None, unknown_coordinates: str = "error") -> Motion:
     """Read OpenSim coordinates (+ optional GRF .mot and ExternalLoads .xml) into a world-frame :class:`Motion`.
 
     in_degrees: ``None`` follows the header's ``inDegrees`` (radians when absent); ``True`` / ``False`` override it.
@@ -296,8 +317,10 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
         Ground reactions are filtered at their own rate, then linearly resampled onto the kinematics' times; the
         motion is cropped to the span both cover, and to ``time_range`` = (t0, t1) [s] if given.
     grf_path: defaults to the ExternalLoads ``<datafile>`` (relative to the .xml) when only the .xml is given.
-    model_coordinates: coordinates the model has (others are dropped; a :class:`MotionWarning` lists dropped and
-        missing names once). model_bodies: valid ``applied_to_body`` names.
+    model_coordinates: coordinates the model has. Columns of the model family that the model lacks
+        (``KNOWN_ABSENT_COORDINATES``: lumbar, arm, patella-beta) are dropped; a :class:`MotionWarning` lists dropped
+        and missing names once. Any other column raises :class:`MotionFormatError` naming it, unless
+        ``unknown_coordinates="drop"``. model_bodies: valid ``applied_to_body`` names.
     coordinate_ranges: ``name -> (low, high)`` [rad]; data beyond a range by more than ``RANGE_MARGIN_RAD``
         raise :class:`MotionFormatError` (catches files of models with other sign conventions); ``None`` skips.
     """
@@ -318,7 +341,8 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
     return motion_from_opensim(kin, grf, spec, in_degrees=in_degrees, filter_kinematics_hz=filter_kinematics_hz,
                                filter_grf_hz=filter_grf_hz, time_range=time_range,
                                model_coordinates=model_coordinates, model_bodies=model_bodies,
-                               coordinate_ranges=coordinate_ranges, name=name)
+                               coordinate_ranges=coordinate_ranges, name=name,
+                               unknown_coordinates=unknown_coordinates)
 
 
 def opensim_tables_from_motion(motion: Motion) -> tuple[OpenSimTable, OpenSimTable | None,

@@ -123,6 +123,16 @@ def test_dropped_and_missing_coordinates_warn_once(tmp_path):
     assert m.coordinate_names == ("hip_flexion_r", "knee_angle_r")
 
 
+def test_unknown_coordinate_is_refused_with_its_column_unless_dropped(tmp_path):
+    time = np.linspace(0, 0.1, 11)
+    cols = {c: np.zeros(11) for c in ("pelvis_ty", "hip_flexon_r", "knee_angle_r", "lumbar_extension")}
+    with pytest.raises(MotionFormatError, match=r"column 'hip_flexon_r'.*hip_flexion_r"):
+        motion_from_opensim(_table(time, cols), **NOFILTER)
+    with pytest.warns(MotionWarning, match="hip_flexon_r"):
+        m = motion_from_opensim(_table(time, cols), unknown_coordinates="drop", **NOFILTER)
+    assert m.coordinate_names == ("knee_angle_r",)
+
+
 def _kin_file(tmp_path, header_degrees, knee_values):
     n = len(knee_values)
     time = np.arange(n) * 0.01
