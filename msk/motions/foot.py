@@ -48,10 +48,15 @@ class Sole:
     toe: np.ndarray
     z: float
 
-    def point(self, psi) -> np.ndarray:
-        """[m] contact point in the calcn frame for foot pitch ``psi`` [rad], shape psi.shape + (3,)."""
+    def point(self, psi, toe_when_flat=False) -> np.ndarray:
+        """[m] contact point in the calcn frame for foot pitch ``psi`` [rad], shape psi.shape + (3,).
+
+        toe_when_flat: (broadcastable to psi) which end to report for a flat foot (|psi| < 1e-9 rad), where
+        every point of the flat part touches; default the heel.
+        """
         psi = np.clip(np.asarray(psi, dtype=np.float64), -np.pi / 2, np.pi / 2)
-        up = psi >= 0.0
+        flat = np.abs(psi) < 1e-9
+        up = np.where(flat, ~np.broadcast_to(np.asarray(toe_when_flat, dtype=bool), psi.shape), psi >= 0.0)
         radius = np.where(up, HEEL_RADIUS, TOE_RADIUS)
         end_x = np.where(up, self.heel[0], self.toe[0])
         x = end_x - radius * np.sin(psi)
@@ -62,10 +67,10 @@ class Sole:
         """[m] points along the whole sole (heel end to toe end), calcn frame, shape (n, 3)."""
         return self.point(np.linspace(np.pi / 2, -np.pi / 2, n))
 
-    def contact(self, world_from_calcn: np.ndarray) -> np.ndarray:
+    def contact(self, world_from_calcn: np.ndarray, toe_when_flat=False) -> np.ndarray:
         """[m] lowest point of the sole (calcn frame), shape (n, 3), for orientations of shape (n, 3, 3)."""
         down = -world_from_calcn[:, 2, :]  # world -z in the calcn frame
-        return self.point(np.arctan2(-down[:, 0], -down[:, 1]))
+        return self.point(np.arctan2(-down[:, 0], -down[:, 1]), toe_when_flat)
 
 
 def make_sole(heel: np.ndarray, toe: np.ndarray, z: float) -> Sole:
@@ -101,13 +106,14 @@ def sole_of(model, side: str) -> Sole:
     return make_sole(heel, toe, z)
 
 
-def roll(sole: Sole, world_from_calcn: np.ndarray, start_xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def roll(sole: Sole, world_from_calcn: np.ndarray, start_xy: np.ndarray,
+         toe_when_flat=False) -> tuple[np.ndarray, np.ndarray]:
     """Roll the foot without slip through orientations ``world_from_calcn`` (n, 3, 3) from contact ``start_xy``.
 
     Returns (contact point in calcn frame (n, 3), calcn origin in the world (n, 3)); the contact point is on the
     floor (z = 0) at every frame. Second-order accurate in the orientation step (use a fine grid).
     """
-    c = sole.contact(world_from_calcn)
+    c = sole.contact(world_from_calcn, toe_when_flat)
     rc = np.einsum("nij,nj->ni", world_from_calcn, c)
     step = np.einsum("nij,nj->ni", 0.5 * (world_from_calcn[1:] + world_from_calcn[:-1]), np.diff(c, axis=0))
     step[:, 2] = 0.0  # horizontal by construction; drop the O(h^2) vertical part of the trapezoid

@@ -19,7 +19,9 @@ Residuals (regularised Levenberg-Marquardt, finite-difference contact-point Jaco
    stance foot (and from the trailing toe to the leading heel in double support): the motion then needs
    ground reactions under the feet (whole-body angular momentum about the CoM is small in walking); the
    vertical CoM acceleration follows the textbook total vertical force (:meth:`Stride.vertical_target`);
-3. **stride length** near the pattern's (the period is stride / speed, so this sets the cadence);
+3. **stride length** near the pattern's (the period is stride / speed, so this sets the cadence); **swing
+   clearance**: the swing foot's lowest sole point stays above the floor (:data:`CLEARANCE` in mid-swing);
+   knee not hyperextended (:data:`KNEE_MIN`);
 4. **regularisation**: corrections stay small (curvature-weighted).
 """
 
@@ -39,12 +41,16 @@ __all__ = ["Stride", "StrideSolution", "solve_stride", "CORRECTED", "ORDER", "fo
            "flat_window", "planted_window"]
 
 CORRECTED = ("hip_flexion", "hip_adduction", "knee_angle", "ankle_angle")
-ORDER = 6
+ORDER = 8
 GRAVITY = 9.81
-W_DS = 10.0  # weight of the RMS double-support mismatch [1/m]
+W_DS = 10.0  # [1/m] weight of the RMS double-support mismatch
 W_REG = 0.01  # [m/rad] 1 rad of correction costs like 1 cm RMS of double-support mismatch
-W_DYN = 1e-2  # [s^2] 1 m/s^2 RMS of dynamics residual costs like 1 mm RMS of mismatch (W_DS)
+W_DYN = 2e-2  # [s^2] 1 m/s^2 RMS of a dynamics residual costs like 2 mm RMS of mismatch / W_DS
 W_STRIDE = 1.0  # 1 cm of stride-length error costs like 1 cm RMS of double-support mismatch / 10
+W_RANGE = 1.0  # [m/rad] 1 deg RMS beyond a joint limit costs like 17 mm RMS of mismatch / W_DS
+KNEE_MIN = np.radians(2.0)  # [rad] MyoLeg's knee range starts at 0 (full extension)
+W_CLEAR = 10.0  # 1 mm RMS of missing toe clearance costs like 1 mm RMS of mismatch (W_DS)
+CLEARANCE = 0.015  # [m] swing-foot clearance in mid-swing (toe clearance ~1-2 cm, Winter 1992)
 W_POS = 1.0  # 1 cm RMS of CoM distance from its pendulum path costs like 1 mm RMS of mismatch (W_DS)
 #: relative weights of the lateral and fore-aft pendulum residuals
 W_AXES = np.array([1.0, 1.0])
@@ -110,6 +116,7 @@ class _Eval:
     coords: np.ndarray
     feet: dict  # side -> (stance frames, pelvis - footprint, contact in calcn, calcn - footprint, world_from_calcn)
     com_offset: np.ndarray  # (n, 3) world CoM minus pelvis origin
+    low: dict  # side -> (lowest sole point in calcn (n, 3), its offset from the pelvis origin in world (n, 3))
 
 
 @dataclass(frozen=True)
@@ -205,15 +212,18 @@ class Stride:
     def evaluate(self, x: np.ndarray) -> _Eval:
         coords = self.coords(x)
         rot, pos, com = poses_in_pelvis(self.model, coords, self.bodies, with_com=True)
-        feet = {}
+        feet, low = {}, {}
         for k, s in enumerate(self.bodies):
             sd = s[-1]
             idx = self.stance_frames(sd)
             world_from_calcn = self.rp[idx] @ rot[idx, k]
-            c, calcn_pos = roll(self.soles[sd], world_from_calcn, np.zeros(2))
+            late = np.arange(idx.size) > 0.5 * idx.size  # a flat foot pivots on its heel early, its toes late
+            c, calcn_pos = roll(self.soles[sd], world_from_calcn, np.zeros(2), late)
             pel = calcn_pos - np.einsum("nij,nj->ni", self.rp[idx], pos[idx, k])
             feet[sd] = (idx, pel, c, calcn_pos, world_from_calcn)
-        return _Eval(coords, feet, np.einsum("nij,nj->ni", self.rp, com))
+            c_low = self.soles[sd].contact(self.rp @ rot[:, k])  # lowest sole point, every frame
+            low[sd] = (c_low, np.einsum("nij,nj->ni", self.rp, pos[:, k] + np.einsum("nij,nj->ni", rot[:, k], c_low)))
+        return _Eval(coords, feet, np.einsum("nij,nj->ni", self.rp, com), low)
 
     def mismatch(self, ev: _Eval) -> tuple[np.ndarray, np.ndarray]:
         """Double-support disagreements e1 (studied leg leading) and e2 (other leading), each (n_ds, 3)."""
@@ -276,15 +286,19 @@ class Stride:
         target = np.linalg.solve(self.d2 / dt**2 - np.diag(omega2),
                                  -omega2[:, None] * (self.cop_path(ev)[:, :2] - np.outer(self.u, stride[:2])))
         horizontal = drift[:, :2] - target
+        pendulum = acc[:, :2] - omega2[:, None] * (com[:, :2] - self.cop_path(ev)[:, :2])
         vertical = acc[:, 2] - self.vertical_target()
         w_ds = W_DS / np.sqrt(2 * self.ds.size)
         w_dyn = W_DYN / np.sqrt(self.n)
         w_pos = W_POS / np.sqrt(self.n)
         length = float(np.linalg.norm(stride[:2]))
         r = np.concatenate([np.concatenate([_offset_free(e1).ravel(), _offset_free(e2).ravel()]) * w_ds,
-                            (horizontal * W_AXES[:2]).ravel() * w_pos, vertical * w_dyn,
-                            [W_STRIDE * (length - self.pattern.stride_length)], self.reg * x.ravel()])
-        dyn = np.column_stack([acc[:, :2] - omega2[:, None] * (com[:, :2] - self.cop_path(ev)[:, :2]), vertical])
+                            (horizontal * W_AXES[:2]).ravel() * w_pos, (pendulum * W_AXES[:2]).ravel() * w_dyn,
+                            vertical * w_dyn,
+                            [W_STRIDE * (length - self.pattern.stride_length)], self.range_residual(ev.coords),
+                            self.clearance_residual(ev, pelvis),
+                            self.reg * x.ravel()])
+        dyn = np.column_stack([pendulum, vertical])
         aux = dict(ev=ev, dt=dt, omega2=omega2, w_ds=w_ds, w_dyn=w_dyn, w_pos=w_pos, period=period, stride=stride,
                    pelvis=pelvis, mismatch=max(np.abs(_offset_free(e1)).max(), np.abs(_offset_free(e2)).max()),
                    dyn_rms=float(np.sqrt(np.mean(dyn**2))))
@@ -298,6 +312,26 @@ class Stride:
         """
         u_ds = 0.5 * (self.pattern.stance - 0.5)
         return GRAVITY * self.pattern.vertical_amplitude * np.cos(4.0 * np.pi * (self.u - u_ds))
+
+    def swing_bump(self, s: str) -> np.ndarray:
+        """(n,) 0 in stance, rising smoothly to 1 in mid-swing: the required toe clearance profile."""
+        u = np.mod(self.u - (0.0 if s == self.side else 0.5), 1.0)
+        swing = 1.0 - self.pattern.stance
+        v = np.clip((u - self.pattern.stance) / swing, 0.0, 1.0)
+        return np.sin(np.pi * v) ** 2
+
+    def clearance_residual(self, ev: _Eval, pelvis: np.ndarray) -> np.ndarray:
+        """Hinge on the swing foot's lowest sole point: z >= CLEARANCE * bump (no floor penetration in swing)."""
+        out = []
+        for s in (self.side, self.other):
+            z = pelvis[:, 2] + ev.low[s][1][:, 2]
+            out.append(W_CLEAR * np.maximum(0.0, CLEARANCE * self.swing_bump(s) - z) * (self.swing_bump(s) > 0))
+        return np.concatenate(out) / np.sqrt(self.n)
+
+    def range_residual(self, coords: np.ndarray) -> np.ndarray:
+        """Soft joint-range limits (hinge, [rad] * W_RANGE): knee flexion >= KNEE_MIN on the studied leg."""
+        q = coords[:, self.model.coordinate_index(f"knee_angle_{self.side}")]
+        return W_RANGE * np.maximum(0.0, KNEE_MIN - q) / np.sqrt(self.n)
 
     @property
     def reg(self) -> np.ndarray:
@@ -314,9 +348,8 @@ class Stride:
         c_of = {}
         for s in (self.side, self.other):
             idx, _, c = ev.feet[s][:3]
-            lookup = np.zeros(self.n, int)
-            lookup[idx] = np.arange(idx.size)
-            c_of[s] = c[lookup]
+            c_of[s] = ev.low[s][0].copy()  # swing frames: the lowest sole point (for the clearance)
+            c_of[s][idx] = c
 
         def probe(q):
             rot, pos, com = poses_in_pelvis(self.model, q, self.bodies, with_com=True)
@@ -356,20 +389,44 @@ class Stride:
         w = self.weight[:, None, None]
         dpel = w * dp[self.side] + (1.0 - w) * (dp[self.other] + offs)
         ddrift = dpel + dcom - self.u[:, None, None] * (-mean2 - mean1)[None]
-        dacc_z = self.d2 @ ddrift[:, 2] / aux["dt"] ** 2
+        dacc = np.einsum("ij,jkl->ikl", self.d2, ddrift) / aux["dt"] ** 2
+        dpend = dacc[:, :2] - aux["omega2"][:, None, None] * ddrift[:, :2]
+        jclear = []
+        for s in (self.side, self.other):
+            z = aux["pelvis"][:, 2] + ev.low[s][1][:, 2]
+            bump = self.swing_bump(s)
+            active = (CLEARANCE * bump - z > 0) & (bump > 0)
+            jc = np.zeros((self.n, dpel.shape[-1]))
+            jc[active] = -(dpel[active, 2] - dp[s][active, 2])
+            jclear.append(jc)
+        jclear = np.vstack(jclear) * W_CLEAR / np.sqrt(self.n)
         stride = aux["stride"] * np.array([1.0, 1.0, 0.0])
         dlength = (stride / np.linalg.norm(stride)) @ (-mean2 - mean1)
+        q = ev.coords[:, self.model.coordinate_index(f"knee_angle_{self.side}")]
+        jk = CORRECTED.index("knee_angle")
+        jrange = np.zeros((self.n, dp[self.side].shape[-1]))
+        active = q < KNEE_MIN
+        jrange[active, jk * (2 * ORDER + 1):(jk + 1) * (2 * ORDER + 1)] = -self.b[self.side][active]
+        jrange *= W_RANGE / np.sqrt(self.n)
         return np.vstack([jm.reshape(-1, jm.shape[-1]) * aux["w_ds"],
                           (ddrift[:, :2] * W_AXES[None, :2, None]).reshape(-1, ddrift.shape[-1]) * aux["w_pos"],
-                          dacc_z * aux["w_dyn"],
-                          W_STRIDE * dlength[None], np.diag(self.reg)])
+                          (dpend * W_AXES[None, :2, None]).reshape(-1, ddrift.shape[-1]) * aux["w_dyn"],
+                          dacc[:, 2] * aux["w_dyn"],
+                          W_STRIDE * dlength[None], jrange, jclear, np.diag(self.reg)])
 
 
 def solve_stride(model, pattern: GaitPattern, side: str = "r", *, n: int = 600,
-                 iterations: int = 12) -> StrideSolution:
+                 iterations: int = 20) -> StrideSolution:
     """Levenberg-Marquardt on :meth:`Stride.residual` from zero corrections (see the module docstring)."""
     st = Stride(model, pattern, side, n)
     x = np.zeros((len(CORRECTED), 2 * ORDER + 1))
+    x = _levenberg_marquardt(st, x, iterations)
+    r, aux = st.residual(x)
+    return StrideSolution(st.u, aux["ev"].coords, aux["pelvis"], st.rp, aux["stride"], aux["period"], side,
+                          st.other, st.weight, float(aux["mismatch"]), aux["dyn_rms"])
+
+
+def _levenberg_marquardt(st: Stride, x: np.ndarray, iterations: int) -> np.ndarray:
     r, aux = st.residual(x)
     damping = 1e-3
     for _ in range(iterations):
@@ -387,5 +444,4 @@ def solve_stride(model, pattern: GaitPattern, side: str = "r", *, n: int = 600,
             break
         if np.abs(step).max() < 1e-6:
             break
-    return StrideSolution(st.u, aux["ev"].coords, aux["pelvis"], st.rp, aux["stride"], aux["period"], side,
-                          st.other, st.weight, float(aux["mismatch"]), aux["dyn_rms"])
+    return x

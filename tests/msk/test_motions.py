@@ -134,6 +134,23 @@ def test_gait_stance_foot_flat_phase_is_still_and_on_floor(model):
 
 
 @pytest.mark.parametrize("name", ["gait", "gait-fast"])
+def test_gait_swing_foot_clears_the_floor(model, name):
+    """Swing: the lowest sole point stays above the floor (within the 3 mm the feet are allowed in double
+    support) and clears it by >= 1 cm in mid-swing (toe clearance 1-2 cm in normal gait, Winter 1992)."""
+    from msk.motions.gait_curves import gait_pattern
+    from msk.motions.grf import sole_contacts
+
+    motion = _motion(model, name)
+    u = motion.cycle_percent / 100.0
+    stance = gait_pattern(name == "gait-fast").stance
+    z = sole_contacts(model, motion, ("r",))[:, 0, 2]
+    swing = u > stance
+    assert z[swing].min() > -3e-3
+    mid = np.abs(u - (1.0 + stance) / 2.0) < 0.05
+    assert z[mid].min() > 0.01
+
+
+@pytest.mark.parametrize("name", ["gait", "gait-fast"])
 def test_gait_is_periodic(model, name):
     motion = _motion(model, name)
     np.testing.assert_allclose(motion.coordinates[-1], motion.coordinates[0], atol=1e-9)
