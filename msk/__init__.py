@@ -14,6 +14,7 @@ from .joint_reaction import HipReaction, JointReactions, KneeReaction, joint_rea
 from .kinematics import States, states_from_motion
 from .model import ImplantConfig, MskModel, build_model, default_model
 from .motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
+from .motions import BUILTIN_MOTIONS, builtin_motion
 from .scaling import SubjectScale
 
 __all__ = [
@@ -26,6 +27,8 @@ __all__ = [
     "Motion",
     "GroundReaction",
     "WORLD_FROM_OPENSIM",
+    "BUILTIN_MOTIONS",
+    "builtin_motion",
     "MotionWarning",
     "MYOLEG_COORDINATES",
     "load_opensim_motion",

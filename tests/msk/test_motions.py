@@ -221,3 +221,28 @@ def test_gait_hip_moment_extensor_then_flexor(model):
     pct = motion.cycle_percent
     assert hip[(pct > 2) & (pct < 20)].min() < -0.2 * model.mass
     assert hip[(pct > 40) & (pct < 60)].max() > 0.2 * model.mass
+
+
+@pytest.mark.parametrize("name", ["gait", "one-leg-stance"])
+def test_left_side_mirrors_right_side(model, name):
+    """Studying the left leg gives the mirror image (world x -> -x) of studying the right one. Tolerances: MyoLeg
+    is mirror-symmetric only to ~1e-4 (e.g. its pelvis-frame quaternion 0.50040/0.49960, sole ends read from
+    the meshes), which the solvers turn into ~5e-4 rad / ~0.3 mm / ~1 N differences."""
+    right, left = _motion(model, name, "r"), _motion(model, name, "l")
+    swap = {n: n[:-1] + {"r": "l", "l": "r"}[n[-1]] for n in right.coordinate_names}
+    idx = [right.coordinate_names.index(swap[n]) for n in left.coordinate_names]
+    np.testing.assert_allclose(left.coordinates, right.coordinates[:, idx], atol=1e-3)
+    mirror = np.diag([-1.0, 1.0, 1.0])
+    np.testing.assert_allclose(left.pelvis_position, right.pelvis_position @ mirror, atol=1e-3)
+    for g in left.ground_reactions:
+        r = right.ground_reaction(g.body[:-1] + {"r": "l", "l": "r"}[g.body[-1]])
+        np.testing.assert_allclose(g.force, r.force @ mirror, atol=2e-3 * model.weight)
+        np.testing.assert_allclose(g.point, r.point @ mirror, atol=3e-3)
+
+
+def test_frame_count_only_resamples(model):
+    """n_frames changes the sampling, not the motion: 101 frames are every other frame of 201."""
+    coarse, fine = builtin_motion("gait", n_frames=101, model=model), _motion(model, "gait")
+    np.testing.assert_array_equal(coarse.coordinates, fine.coordinates[::2])
+    np.testing.assert_array_equal(coarse.pelvis_position, fine.pelvis_position[::2])
+    np.testing.assert_allclose(coarse.time, fine.time[::2], rtol=0, atol=1e-12)
