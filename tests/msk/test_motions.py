@@ -181,21 +181,23 @@ def test_gait_correlates_with_real_trial(model, reference_dir, coordinate):
     assert r >= 0.9, f"{coordinate}: r = {r:.3f}"
 
 
-def _humps(fz):
-    """Two largest local maxima of a stance-phase vertical force curve, in time order."""
-    k = np.flatnonzero((fz[1:-1] > fz[:-2]) & (fz[1:-1] >= fz[2:])) + 1
-    top = sorted(k[np.argsort(fz[k])[-2:]])
-    return fz[top]
+def _humps(pct, fz):
+    """(first hump, mid-stance valley, second hump) of a vertical force over the cycle percent ``pct``:
+    maxima over 0-30 % and 30-65 %, minimum over 20-40 %."""
+    return (fz[pct <= 30].max(), fz[(pct >= 20) & (pct <= 40)].min(), fz[(pct >= 30) & (pct <= 65)].max())
 
 
 @pytest.mark.reference
 def test_gait_vertical_grf_humps_match_real_trial(model, reference_dir):
+    """Two humps, each within 15 % of subject01's right-plate peaks (body-weight normalised, 72.6 kg)."""
     tab = _read_mot(reference_dir / "subject01_walk" / "subject01_walk1_grf.mot")
     sel = (tab.time >= 0.618) & (tab.time <= 1.852)
-    real = _humps(tab.column("ground_force_vy")[sel]) / (72.6 * 9.81)
+    pct_real = 100.0 * (tab.time[sel] - 0.618) / (1.852 - 0.618)
+    real = _humps(pct_real, tab.column("ground_force_vy")[sel] / (72.6 * 9.81))
     motion = _motion(model, "gait")
-    ours = _humps(motion.ground_reaction("calcn_r").force[:, 2]) / model.weight
-    np.testing.assert_allclose(ours, real, rtol=0.15)
+    ours = _humps(motion.cycle_percent, motion.ground_reaction("calcn_r").force[:, 2] / model.weight)
+    np.testing.assert_allclose([ours[0], ours[2]], [real[0], real[2]], rtol=0.15)
+    assert ours[1] < min(ours[0], ours[2]) - 0.1  # a real valley between two humps
 
 
 def test_sit_to_stand_hip_extensor_moment_peaks_early(model):
