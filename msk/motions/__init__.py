@@ -44,14 +44,8 @@ def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=Non
         from .gait import gait_motion_kinematics
         from .gait_curves import gait_pattern
 
-        pattern = gait_pattern(name == "gait-fast")
-        motion, sol = gait_motion_kinematics(model, pattern, side, n_frames)
-        u = np.linspace(0.0, 1.0, n_frames)
-        w = np.interp(u, np.append(sol.u, 1.0), np.append(sol.weight, sol.weight[0]))
-        other = "l" if side == "r" else "r"
-        progress = np.stack([np.clip(u / pattern.stance, 0, 1), np.clip(((u - 0.5) % 1.0) / pattern.stance, 0, 1)],
-                            axis=1)  # heel (0) at heel strike -> toe (1) at toe-off, the design CoP path
-        return with_ground_reactions(model, motion, (side, other), np.stack([w, 1.0 - w], axis=1), progress)
+        motion, loading, _sol = gait_motion_kinematics(model, gait_pattern(name == "gait-fast"), side, n_frames)
+        return with_ground_reactions(model, motion, loading.sides, loading.weights, loading.progress)
     if name in ("sit-to-stand", "stand-to-sit"):
         from .sit_to_stand import sit_to_stand_kinematics
 

@@ -30,9 +30,10 @@ import numpy as np
 
 from .curves import Periodic, fit_periodic
 
-__all__ = ["GaitPattern", "gait_pattern", "LEG_CURVES"]
+__all__ = ["GaitPattern", "gait_pattern", "LEG_CURVES", "REFERENCE_LEG_LENGTH"]
 
 LEG_CURVES = ("hip_flexion", "hip_adduction", "hip_rotation", "knee_angle", "ankle_angle")
+REFERENCE_LEG_LENGTH = 0.86  # [m] hip-centre height of the generic MyoLeg in quiet standing
 
 # (phase on a 60 % stance template, degrees); "slow" and "fast" columns.
 _HIP = [(0.00, 21, 25), (0.05, 21, 25), (0.10, 19.5, 23), (0.15, 16, 19), (0.20, 12, 14), (0.25, 7.5, 9),
@@ -64,8 +65,9 @@ class GaitPattern:
     speed: [m/s] walking speed; stance: stance fraction of the cycle (toe-off phase).
     vertical_amplitude: amplitude A of the total vertical ground force ``BW (1 + A cos(4 pi (u - u_ds)))``
     (peaks in double support, valley in mid-stance).
-    stride_length: [m] target stride: ~1.3 / ~1.55 leg lengths at 1.0 / 1.5 m/s (cadence ~100 / ~124 steps/min
-    for MyoLeg's ~0.93 m leg; Grieve & Gear 1966, Perry ch. 22).
+    stride_length: [m] target stride for a leg of :data:`REFERENCE_LEG_LENGTH` (scaled with the model's leg):
+    ~1.4 / ~1.7 leg lengths at 1.0 / 1.5 m/s, i.e. cadence ~100 / ~124 steps/min for MyoLeg (Grieve & Gear
+    1966; Perry ch. 22).
     leg: curves by name (:data:`LEG_CURVES`); tilt, list_, rotation: OpenSim pelvis angles for the case where
     the studied leg is the right one.
     """

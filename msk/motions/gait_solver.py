@@ -35,7 +35,7 @@ from ..motion import WORLD_FROM_OPENSIM
 from .curves import smoothstep
 from .fk import euler_pelvis, full_coordinates, poses_in_pelvis
 from .foot import roll, sole_of
-from .gait_curves import LEG_CURVES, GaitPattern
+from .gait_curves import LEG_CURVES, REFERENCE_LEG_LENGTH, GaitPattern
 
 __all__ = ["Stride", "StrideSolution", "solve_stride", "CORRECTED", "ORDER", "foot_pitch", "foot_yaw",
            "flat_window", "planted_window"]
@@ -43,8 +43,9 @@ __all__ = ["Stride", "StrideSolution", "solve_stride", "CORRECTED", "ORDER", "fo
 CORRECTED = ("hip_flexion", "hip_adduction", "knee_angle", "ankle_angle")
 ORDER = 8
 GRAVITY = 9.81
-W_DS = 10.0  # [1/m] weight of the RMS double-support mismatch
-W_REG = 0.01  # [m/rad] 1 rad of correction costs like 1 cm RMS of double-support mismatch
+W_DS = 20.0  # [1/m] weight of the RMS double-support mismatch
+W_REG = 0.05  # [m/rad] 1 rad of correction costs like 2.5 mm RMS of double-support mismatch (W_DS); this much
+#: regularisation makes the least-squares problem well posed (left- and right-leading strides agree)
 W_DYN = 2e-2  # [s^2] 1 m/s^2 RMS of a dynamics residual costs like 2 mm RMS of mismatch / W_DS
 W_STRIDE = 1.0  # 1 cm of stride-length error costs like 1 cm RMS of double-support mismatch / 10
 W_RANGE = 1.0  # [m/rad] 1 deg RMS beyond a joint limit costs like 17 mm RMS of mismatch / W_DS
@@ -69,6 +70,14 @@ def flat_window(u: np.ndarray, pattern: GaitPattern) -> np.ndarray:
     rise = smoothstep((u - 0.02) / 0.08)
     heel_off = pattern.stance - 0.37  # heel rise begins in terminal stance (~25 % slow, ~22 % fast)
     return rise * (1.0 - smoothstep((u - heel_off) / 0.2))
+
+
+def leg_length(model) -> float:
+    """[m] hip-centre height above the floor in quiet standing (all coordinates zero, sole on the floor)."""
+    coords = full_coordinates(model, {}, 1)
+    _rot, pos = poses_in_pelvis(model, coords, ("femur_r", "calcn_r"))
+    sole = sole_of(model, "r")
+    return float(pos[0, 0, 1] - pos[0, 1, 1] - min(sole.heel[1], sole.toe[1]))
 
 
 def foot_yaw(world_from_calcn: np.ndarray) -> np.ndarray:
@@ -153,6 +162,7 @@ class Stride:
         self.soles = {s: sole_of(model, s) for s in (side, self.other)}
         self.b = {side: _basis(self.u), self.other: _basis(self.u - 0.5)}
         self.n_st = int(round(pattern.stance * n))
+        self.stride_target = pattern.stride_length * leg_length(model) / REFERENCE_LEG_LENGTH
         self.ds = np.arange(0, self.n_st - self.half + 1)  # first double support (studied leg leading)
         self.bodies = (f"calcn_{side}", f"calcn_{self.other}")
         ds_len = pattern.stance - 0.5
@@ -295,7 +305,7 @@ class Stride:
         r = np.concatenate([np.concatenate([_offset_free(e1).ravel(), _offset_free(e2).ravel()]) * w_ds,
                             (horizontal * W_AXES[:2]).ravel() * w_pos, (pendulum * W_AXES[:2]).ravel() * w_dyn,
                             vertical * w_dyn,
-                            [W_STRIDE * (length - self.pattern.stride_length)], self.range_residual(ev.coords),
+                            [W_STRIDE * (length - self.stride_target)], self.range_residual(ev.coords),
                             self.clearance_residual(ev, pelvis),
                             self.reg * x.ravel()])
         dyn = np.column_stack([pendulum, vertical])
@@ -416,7 +426,7 @@ class Stride:
 
 
 def solve_stride(model, pattern: GaitPattern, side: str = "r", *, n: int = 600,
-                 iterations: int = 20) -> StrideSolution:
+                 iterations: int = 40) -> StrideSolution:
     """Levenberg-Marquardt on :meth:`Stride.residual` from zero corrections (see the module docstring)."""
     st = Stride(model, pattern, side, n)
     x = np.zeros((len(CORRECTED), 2 * ORDER + 1))

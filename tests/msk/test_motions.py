@@ -225,21 +225,26 @@ def test_gait_hip_moment_extensor_then_flexor(model):
     assert hip[(pct > 40) & (pct < 60)].max() > 0.2 * model.mass
 
 
-@pytest.mark.parametrize("name", ["gait", "one-leg-stance"])
-def test_left_side_mirrors_right_side(model, name):
-    """Studying the left leg gives the mirror image (world x -> -x) of studying the right one. Tolerances: MyoLeg
-    is mirror-symmetric only to ~1e-4 (e.g. its pelvis-frame quaternion 0.50040/0.49960, sole ends read from
-    the meshes), which the solvers turn into ~5e-4 rad / ~0.3 mm / ~1 N differences."""
+@pytest.mark.parametrize(("name", "tol_rad", "tol_m", "tol_bw"), [("gait", 1e-9, 1e-9, 1e-4),
+                                                                  ("one-leg-stance", 2e-3, 1e-3, 1e-9)])
+def test_left_side_mirrors_right_side(model, name, tol_rad, tol_m, tol_bw):
+    """Studying the left leg gives the mirror image (world x -> -x, up to where the motion starts) of studying the
+    right one. For walking the left-leading stride is the right-leading solution started half a cycle later, so
+    this checks that the solved stride is itself symmetric (to round-off; forces to the spline end effects of the
+    derivatives, ~1e-5 BW). The one-legged stance is solved per side, and MyoLeg is mirror-symmetric only to
+    ~1e-4 (e.g. its pelvis-frame quaternion 0.50040/0.49960), which moves that solution by ~3e-4 rad."""
     right, left = _motion(model, name, "r"), _motion(model, name, "l")
     swap = {n: n[:-1] + {"r": "l", "l": "r"}[n[-1]] for n in right.coordinate_names}
     idx = [right.coordinate_names.index(swap[n]) for n in left.coordinate_names]
-    np.testing.assert_allclose(left.coordinates, right.coordinates[:, idx], atol=1e-3)
+    np.testing.assert_allclose(left.coordinates, right.coordinates[:, idx], atol=tol_rad)
     mirror = np.diag([-1.0, 1.0, 1.0])
-    np.testing.assert_allclose(left.pelvis_position, right.pelvis_position @ mirror, atol=1e-3)
+    o_left, o_right = left.pelvis_position[0], right.pelvis_position[0]
+    np.testing.assert_allclose(left.pelvis_position - o_left, (right.pelvis_position - o_right) @ mirror, atol=tol_m)
     for g in left.ground_reactions:
         r = right.ground_reaction(g.body[:-1] + {"r": "l", "l": "r"}[g.body[-1]])
-        np.testing.assert_allclose(g.force, r.force @ mirror, atol=2e-3 * model.weight)
-        np.testing.assert_allclose(g.point, r.point @ mirror, atol=3e-3)
+        np.testing.assert_allclose(g.force, r.force @ mirror, atol=tol_bw * model.weight)
+        loaded = g.force[:, 2] > 0.05 * model.weight  # the point of a vanishing force is immaterial
+        np.testing.assert_allclose((g.point - o_left)[loaded], ((r.point - o_right) @ mirror)[loaded], atol=1e-3)
 
 
 def test_frame_count_only_resamples(model):
