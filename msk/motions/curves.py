@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Periodic", "fit_periodic", "smoothstep", "smoothstep_d", "blend_window", "rise_profile"]
+__all__ = ["Periodic", "fit_periodic", "smoothstep", "rise_profile"]
 
 
 @dataclass(frozen=True)
@@ -40,22 +40,6 @@ class Periodic:
             out = out + w**derivative * (a * np.cos(ph) + b * np.sin(ph))
         return out
 
-    def shifted(self, du: float) -> Periodic:
-        """The same curve delayed by ``du`` cycles: g(u) = f(u - du)."""
-        c = self.coef.copy()
-        for k in range(1, self.order + 1):
-            w = 2.0 * np.pi * k * du
-            a, b = self.coef[2 * k - 1], self.coef[2 * k]
-            c[2 * k - 1] = a * np.cos(w) - b * np.sin(w)
-            c[2 * k] = a * np.sin(w) + b * np.cos(w)
-        return Periodic(c)
-
-    def scaled(self, gain: float, offset: float = 0.0) -> Periodic:
-        """``offset + gain * (f - mean) + mean`` (amplitude scaling about the mean)."""
-        c = self.coef * gain
-        c[0] = self.coef[0] + offset
-        return Periodic(c)
-
 
 def fit_periodic(points, order: int = 6, ridge: float = 1e-4) -> Periodic:
     """Least-squares Fourier series of ``order`` through key points ``[(phase, value), ...]`` (phase in cycles).
@@ -81,25 +65,6 @@ def smoothstep(x) -> np.ndarray:
     """C2 step from 0 (x <= 0) to 1 (x >= 1): 6x^5 - 15x^4 + 10x^3 (quintic, zero 1st and 2nd derivatives)."""
     x = np.clip(np.asarray(x, dtype=np.float64), 0.0, 1.0)
     return x**3 * (10.0 + x * (-15.0 + 6.0 * x))
-
-
-def smoothstep_d(x, derivative: int = 1) -> np.ndarray:
-    """First or second derivative of :func:`smoothstep` with respect to x (zero outside [0, 1])."""
-    x = np.asarray(x, dtype=np.float64)
-    inside = (x > 0.0) & (x < 1.0)
-    if derivative == 1:
-        v = 30.0 * x**2 * (1.0 - x) ** 2
-    elif derivative == 2:
-        v = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x)
-    else:
-        raise ValueError("derivative must be 1 or 2")
-    return np.where(inside, v, 0.0)
-
-
-def blend_window(u, start: float, end: float) -> np.ndarray:
-    """Periodic weight that rises 0 -> 1 over phases [start, end] (cycles, wrapping at 1) via :func:`smoothstep`."""
-    width = (end - start) % 1.0
-    return smoothstep(((np.asarray(u, dtype=np.float64) - start) % 1.0) / width)
 
 
 def rise_profile(x, a: float = 2.5, b: float = 4.0) -> np.ndarray:

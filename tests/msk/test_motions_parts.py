@@ -1,0 +1,88 @@
+"""Oracles for the building blocks of the built-in motions: curves, the rocker sole, rolling, the wrench split."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from msk.motions.curves import Periodic, fit_periodic, rise_profile, smoothstep
+from msk.motions.foot import HEEL_RADIUS, TOE_RADIUS, make_sole, roll
+from msk.motions.grf import dynamic_cop, split_wrench
+
+
+def test_fit_recovers_a_known_series():
+    """Key points sampled from a Fourier series of the fitted order are reproduced (ridge ~0)."""
+    truth = Periodic(np.array([1.0, 2.0, -0.5, 0.3, 0.2, 0.0, -0.1]))
+    u = np.linspace(0.0, 1.0, 25, endpoint=False)
+    fit = fit_periodic(np.column_stack([u, truth(u)]), order=3, ridge=0.0)
+    np.testing.assert_allclose(fit.coef, truth.coef, atol=1e-12)
+
+
+def test_periodic_derivatives_match_finite_differences():
+    f = Periodic(np.array([0.3, 1.0, -2.0, 0.5, 0.25, -0.1, 0.05]))
+    u, h = np.linspace(0, 1, 11), 1e-5
+    np.testing.assert_allclose(f(u, 1), (f(u + h) - f(u - h)) / (2 * h), rtol=1e-7, atol=1e-6)
+    np.testing.assert_allclose(f(u, 2), (f(u + h) - 2 * f(u) + f(u - h)) / h**2, rtol=1e-4, atol=1e-3)
+    np.testing.assert_allclose(f(u + 1.0), f(u), atol=1e-12)  # periodic
+
+
+def test_rise_profile_with_equal_exponents_is_the_minimum_jerk_quintic():
+    x = np.linspace(-0.2, 1.2, 57)
+    np.testing.assert_allclose(rise_profile(x, 3.0, 3.0), smoothstep(x), atol=1e-14)
+    y = rise_profile(np.linspace(0, 1, 101))
+    assert y[0] == 0.0 and y[-1] == 1.0 and (np.diff(y) > 0).all()
+    speed = np.gradient(y)
+    assert abs(np.argmax(speed) / 100 - 1.5 / 4.5) < 0.02  # peak speed at (a - 1) / (a + b - 2)
+
+
+def _sole():
+    return make_sole(np.array([0.015, -0.010]), np.array([0.236, -0.012]), 0.02)
+
+
+def test_sole_contact_is_the_lowest_point_of_the_curve():
+    """For any pitch the reported contact point is the lowest sampled sole point (within the sampling)."""
+    sole = _sole()
+    curve = sole.curve(4001)
+    for psi in np.radians([-60, -20, -3, 3, 15, 40]):
+        r = Rotation.from_rotvec([0, 0, psi]).as_matrix()  # calcn frame: z lateral; pitch about z
+        world_from_calcn = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]]) @ r  # calcn y -> world z
+        c = sole.contact(world_from_calcn[None])[0]
+        heights = (curve @ world_from_calcn.T)[:, 2]
+        assert (world_from_calcn @ c)[2] <= heights.min() + 1e-6
+
+
+def test_rolling_on_the_heel_arc_moves_its_centre_level():
+    """A foot rolling on its heel arc (radius HEEL_RADIUS) without slip: the arc centre stays at height
+    HEEL_RADIUS above the floor and advances by HEEL_RADIUS * (change of pitch) - a closed form."""
+    sole = _sole()
+    centre = np.array([sole.heel[0], sole.heel[1] + HEEL_RADIUS, sole.z])
+    psi = np.radians(np.linspace(20.0, 2.0, 2001))
+    base = np.array([[1.0, 0, 0], [0, 0, -1.0], [0, 1.0, 0]])  # calcn x -> world x, calcn y -> world z
+    rots = np.stack([base @ Rotation.from_rotvec([0, 0, p]).as_matrix() for p in psi])
+    _c, origin = roll(sole, rots, np.zeros(2))
+    centre_world = origin + rots @ centre
+    np.testing.assert_allclose(centre_world[:, 2], HEEL_RADIUS, atol=1e-9)
+    np.testing.assert_allclose(centre_world[:, 0] - centre_world[0, 0], HEEL_RADIUS * (psi[0] - psi), atol=1e-8)
+    assert TOE_RADIUS < HEEL_RADIUS
+
+
+@pytest.mark.parametrize("weights", [[1.0, 0.0], [0.3, 0.7], [0.5, 0.5]])
+def test_split_reproduces_the_total_wrench(weights):
+    """The feet's forces and free torques sum to the required wrench, about any point (no horizontal free torque)."""
+    rng = np.random.default_rng(3)
+    n = 7
+    force = np.column_stack([rng.normal(0, 50, n), rng.normal(0, 80, n), rng.uniform(300, 900, n)])
+    moment = rng.normal(0, 100, (n, 3))
+    contacts = np.stack([rng.normal(0, 0.2, (n, 3)), rng.normal(0, 0.2, (n, 3))], axis=1)
+    w = np.tile(weights, (n, 1))
+    grfs = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts)
+    f_sum = sum(g.force for g in grfs)
+    m_sum = sum(np.cross(g.point, g.force) + g.torque for g in grfs)
+    np.testing.assert_allclose(f_sum, force, atol=1e-9)
+    np.testing.assert_allclose(m_sum, moment, atol=1e-9)
+    for g in grfs:
+        assert np.abs(g.torque[:, :2]).max() == 0.0 and np.abs(g.point[:, 2]).max() == 0.0
+    p, _ = dynamic_cop(force, moment)
+    residual = moment - np.cross(p, force)
+    np.testing.assert_allclose(residual[:, :2], 0.0, atol=1e-9)  # the moment about p* is vertical
