@@ -41,20 +41,25 @@ __all__ = ["Stride", "StrideSolution", "solve_stride", "CORRECTED", "ORDER", "fo
            "flat_window", "planted_window"]
 
 CORRECTED = ("hip_flexion", "hip_adduction", "knee_angle", "ankle_angle")
-ORDER = 8
+ORDER = 10
 GRAVITY = 9.81
-W_DS = 20.0  # [1/m] weight of the RMS double-support mismatch
-W_REG = 0.05  # [m/rad] 1 rad of correction costs like 2.5 mm RMS of double-support mismatch (W_DS); this much
-#: regularisation makes the least-squares problem well posed (left- and right-leading strides agree)
-W_DYN = 2e-2  # [s^2] 1 m/s^2 RMS of a dynamics residual costs like 2 mm RMS of mismatch / W_DS
-W_STRIDE = 1.0  # 1 cm of stride-length error costs like 1 cm RMS of double-support mismatch / 10
-W_RANGE = 1.0  # [m/rad] 1 deg RMS beyond a joint limit costs like 17 mm RMS of mismatch / W_DS
-KNEE_MIN = np.radians(2.0)  # [rad] MyoLeg's knee range starts at 0 (full extension)
-W_CLEAR = 10.0  # 1 mm RMS of missing toe clearance costs like 1 mm RMS of mismatch (W_DS)
-CLEARANCE = 0.015  # [m] swing-foot clearance in mid-swing (toe clearance ~1-2 cm, Winter 1992)
-W_POS = 1.0  # 1 cm RMS of CoM distance from its pendulum path costs like 1 mm RMS of mismatch (W_DS)
+# Residual weights (each residual block is an RMS over its frames times its weight; chosen by comparing the
+# resulting ground reactions with the textbook patterns, see the module docstring and the tests):
+W_DS = 20.0  # [1/m] double-support mismatch, for a double support lasting T_DS_REF
+#: blending a mismatch e across a double support of duration T accelerates the pelvis by ~6 e / T^2, so the
+#: mismatch weight grows as (T_DS_REF / T)^2: faster walking (shorter double support) needs a closer loop
+T_DS_REF = 0.144  # [s] double support at 1.0 m/s (12 % of a 1.2 s cycle)
+W_DYN = 4e-2  # [s^2] pendulum (horizontal) and vertical-target residuals of the CoM acceleration
+W_POS = 1.0  # [1] distance of the CoM from its periodic pendulum path (horizontal)
 #: relative weights of the lateral and fore-aft pendulum residuals
 W_AXES = np.array([1.0, 1.0])
+W_STRIDE = 1.0  # [1] stride-length error (m)
+W_CLEAR = 10.0  # [1] missing swing-foot clearance (m)
+CLEARANCE = 0.015  # [m] swing-foot clearance in mid-swing (toe clearance ~1-2 cm, Winter 1992)
+W_RANGE = 1.0  # [m/rad] knee flexion below KNEE_MIN
+KNEE_MIN = np.radians(2.0)  # [rad] MyoLeg's knee range starts at 0 (full extension)
+W_REG = 0.05  # [m/rad] size of the corrections (curvature-weighted); this much regularisation makes the
+#: problem well posed: the result no longer depends on tiny perturbations (e.g. MyoLeg's left/right asymmetry)
 _FD = 1e-6  # [rad] finite-difference step of the contact-point Jacobian
 
 
@@ -298,7 +303,7 @@ class Stride:
         horizontal = drift[:, :2] - target
         pendulum = acc[:, :2] - omega2[:, None] * (com[:, :2] - self.cop_path(ev)[:, :2])
         vertical = acc[:, 2] - self.vertical_target()
-        w_ds = W_DS / np.sqrt(2 * self.ds.size)
+        w_ds = W_DS * (T_DS_REF / ((self.pattern.stance - 0.5) * period)) ** 2 / np.sqrt(2 * self.ds.size)
         w_dyn = W_DYN / np.sqrt(self.n)
         w_pos = W_POS / np.sqrt(self.n)
         length = float(np.linalg.norm(stride[:2]))
