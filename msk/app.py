@@ -14,7 +14,7 @@ from typing import TextIO
 
 import numpy as np
 
-from .errors import MotionFormatError, OutputExistsError
+from .errors import MotionFormatError, MskError, OutputExistsError
 
 GRAVITY = 9.81  # [m/s^2], as in MyoLeg (opt.gravity)
 
@@ -116,16 +116,26 @@ def _cycle_percent(time: np.ndarray) -> np.ndarray:
     return 100.0 * (time - time[0]) / span if span > 0 else np.zeros_like(time)
 
 
+def peak_frame(series) -> int:
+    """Frame of the highest peak pressure among converged frames (a FAILED frame's pressures are no equilibrium)."""
+    ok = np.asarray(series.status) == 0
+    if not ok.any():
+        from contact.errors import LoadError
+
+        raise LoadError(f"no frame of the {series.n_frames}-frame contact history reached equilibrium")
+    return int(np.argmax(np.where(ok, series.peak_pressure, -np.inf)))
+
+
 def liner_summary(series, time: np.ndarray, seconds: float) -> dict:
-    """The liner_* keys of summary.json from a ContactSeries (MPa, %, s)."""
-    k = int(np.argmax(series.peak_pressure))
+    """The liner_* keys of summary.json from a ContactSeries (MPa, %, s); peaks over converged frames."""
+    k = peak_frame(series)
     return {
         "liner_peak_pressure_mpa": float(series.peak_pressure[k] * 1e-6),
         "liner_peak_time_s": float(time[k]),
         "liner_mean_pressure_mpa_at_peak": float(series.mean_pressure[k] * 1e-6),
         "liner_contact_area_mm2_at_peak": float(series.contact_area[k] * 1e6),
         "liner_contact_area_pct_at_peak": float(series.contact_fraction[k] * 100.0),
-        "liner_peak_interior_pressure_mpa": float(series.peak_interior.max(initial=0.0) * 1e-6),
+        "liner_peak_interior_pressure_mpa": float(series.peak_interior[series.status == 0].max(initial=0.0) * 1e-6),
         "liner_edge_loading_frames": int(np.count_nonzero(series.edge_loading)),
         "liner_max_residual": float(series.residual.max(initial=0.0)),
         "liner_failed_frames": [int(i) for i in np.flatnonzero(series.status == 2)],
@@ -202,6 +212,8 @@ def _print_liner(stream: TextIO, s: dict) -> None:
         ("contact area at peak", f"{s['liner_contact_area_mm2_at_peak']:.0f} mm^2 "
                                  f"({s['liner_contact_area_pct_at_peak']:.1f} % of the bearing surface)"),
         ("edge-loaded frames", f"{s['liner_edge_loading_frames']}"),
+        ("frames without equilibrium", f"{s['liner_failed_frames'] or 'none'} (load beyond the rim; excluded)"
+         if s["liner_failed_frames"] else "none"),
         ("max residual |r|/|F|", f"{s['liner_max_residual']:.1e}"),
         ("time per frame", f"{s['liner_seconds_per_frame'] * 1e3:.2f} ms"),
     ])
@@ -314,7 +326,12 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     from .record.tables import write_csv, write_sto, write_summary_json
 
     t_start = time_module.perf_counter()
+    viewer_error = None
     out = prepare_output_dir(args.out, overwrite=args.overwrite)
+    if args.connect:  # fail before the run, not after it
+        from .record.rerun_log import _check_viewer_reachable, _grpc_url
+
+        _check_viewer_reachable(_grpc_url(args.connect))
     scale = None
     if args.mass is not None:
         from .scaling import SubjectScale
@@ -363,7 +380,11 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     if args.replay or args.spawn or args.connect:
         t0 = time_module.perf_counter()
         rrd = out / "replay.rrd" if args.replay else None
-        write_replay(rrd, model, result, series, contact, summary, spawn=args.spawn, connect=args.connect)
+        try:
+            write_replay(rrd, model, result, series, contact, summary, spawn=args.spawn, connect=args.connect)
+        except MskError as exc:  # the viewer could not be reached: keep the files, report it, fail at the end
+            viewer_error = exc
+            summary["viewer_error"] = str(exc)
         summary["replay_seconds"] = time_module.perf_counter() - t0
     summary["wall_seconds"] = time_module.perf_counter() - t_start
     write_summary_json(out / "summary.json", summary)
@@ -373,6 +394,8 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     if "cartilage_peak_pressure_mpa" in summary:
         _print_cartilage(stream, summary)
     stream.write(f"\nwrote results to {out}/ in {summary['wall_seconds']:.1f} s\n")
+    if viewer_error is not None:
+        raise viewer_error
     return summary
 
 
@@ -406,7 +429,7 @@ def _natural_hip(args, model, result, summary, out, time):
     bar.close()
     seconds = time_module.perf_counter() - t0
     series = cartilage.contact
-    k = int(np.argmax(series.peak_pressure))
+    k = peak_frame(series)
     analytic = hipstress_history(hip.force_pelvis, head_radius_m=hip_geometry.head_radius_m,
                                  ce_angle_deg=args.ce_deg, side=args.side, body_weight_n=result.body_weight)
     valid = np.asarray(analytic.valid, dtype=bool)

@@ -168,3 +168,14 @@ def test_natural_hip_run_reports_cartilage_and_analytic_model(tmp_path, referenc
     np.testing.assert_allclose(np.linalg.norm(table.values[:, cols], axis=1),
                                hip.values[:, hip.names.index("hip_r_force_magnitude")], rtol=1e-10)
     assert summary["hipstress_peak_pressure_mpa"] > 0
+
+
+def test_unreachable_viewer_fails_clearly_before_the_run(tmp_path, reference_dir, capsys):
+    r = reference_dir / "subject01_walk"
+    out = tmp_path / "out"
+    args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
+            "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
+            "--time-range", "0.6", "0.65", "--out", str(out), "--quiet", *SMALL_LINER, "--connect", "127.0.0.1:9"]
+    assert main(args) == 2
+    assert "no rerun viewer is listening at 127.0.0.1:9" in capsys.readouterr().err
+    assert not any(out.iterdir())

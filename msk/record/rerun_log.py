@@ -32,6 +32,8 @@ Standard ``scalars`` keys the shipped blueprint (assets/replay_blueprint.rbl) ar
 from __future__ import annotations
 
 import os
+import socket
+import urllib.parse
 import uuid
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -74,6 +76,10 @@ __all__ = [
 ]
 
 
+#: [s] how long streaming to a viewer may take to drain before the run goes on (the .rrd is already saved).
+VIEWER_FLUSH_TIMEOUT_S = 60.0
+
+
 def _grpc_url(address: str) -> str:
     """``host:port`` -> ``rerun+http://host:port/proxy``; full rerun URLs pass unchanged."""
     if "://" in address:
@@ -81,6 +87,22 @@ def _grpc_url(address: str) -> str:
     if ":" not in address:
         raise ValueError(f"connect: expected HOST:PORT or a rerun+http:// URL, got {address!r}")
     return f"rerun+http://{address}/proxy"
+
+
+def _check_viewer_reachable(url: str, timeout_s: float = 3.0) -> None:
+    """Raise MskError unless something accepts TCP connections at the URL's host and port.
+
+    rerun's gRPC sink never reports an unreachable viewer: it retries, and a flush waits for it forever.
+    """
+    parsed = urllib.parse.urlsplit(url)
+    host, port = parsed.hostname, parsed.port
+    if host is None or port is None:
+        raise ValueError(f"connect: cannot read a host and port from {url!r}")
+    try:
+        socket.create_connection((host, port), timeout=timeout_s).close()
+    except OSError as exc:
+        raise MskError(f"no rerun viewer is listening at {host}:{port} ({exc}); start one with `rerun` "
+                       "or drop --connect") from None
 
 
 def record_replay(
@@ -193,13 +215,13 @@ def record_replay(
 
     rid = recording_id or uuid.uuid4().hex
 
-    def stream(sinks: list) -> None:
+    def stream(sinks: list, flush_timeout_s: float = 1e38) -> None:
         rec = rr.RecordingStream(application_id, recording_id=rid)
         rec.set_sinks(*sinks)
         try:
             log_all(rec)
         finally:  # close the sinks even on error, so nothing writes to a (deleted) temporary file later
-            rec.flush()
+            rec.flush(timeout_sec=flush_timeout_s)
             rec.disconnect()
 
     if path is not None:
@@ -210,10 +232,12 @@ def record_replay(
         rr.spawn(connect=False)
         viewers.append(rr.GrpcSink())
     if connect is not None:
-        viewers.append(rr.GrpcSink(_grpc_url(connect)))
+        url = _grpc_url(connect)
+        _check_viewer_reachable(url)
+        viewers.append(rr.GrpcSink(url))
     if viewers:  # a second pass, so a viewer that cannot be reached never costs the saved file
         try:
-            stream(viewers)
+            stream(viewers, flush_timeout_s=VIEWER_FLUSH_TIMEOUT_S)
         except RuntimeError as exc:
             saved = f"the replay was saved to {path}" if path is not None else "nothing was saved"
             raise MskError(f"streaming to the rerun viewer failed ({exc}); {saved}") from exc
