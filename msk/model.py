@@ -95,16 +95,17 @@ class ImplantConfig:
     def __post_init__(self) -> None:
         if not (np.isfinite(self.head_radius) and 0.005 < self.head_radius < 0.04):
             raise ValueError(f"head_radius {self.head_radius!r} m is outside (0.005, 0.04) m")
-        for name in ("cup_inclination_deg", "cup_anteversion_deg"):
-            if not (np.isfinite(getattr(self, name)) and -90.0 <= getattr(self, name) <= 90.0):
-                raise ValueError(f"{name} {getattr(self, name)!r} is outside [-90, 90] degrees")
+        for name, lo in (("cup_inclination_deg", 0.0), ("cup_anteversion_deg", -90.0)):
+            if not (np.isfinite(getattr(self, name)) and lo <= getattr(self, name) <= 90.0):
+                raise ValueError(f"{name} {getattr(self, name)!r} is outside [{lo:g}, 90] degrees")
 
 
 def cup_axis_in_pelvis(inclination_deg: float, anteversion_deg: float, side: str) -> np.ndarray:
-    """Unit cup axis (out of the opening) in the pelvis frame (x anterior, y superior, z right), radiographic."""
-    inc, av = np.radians(inclination_deg), np.radians(anteversion_deg)
-    lateral = 1.0 if side == "r" else -1.0
-    return np.array([np.sin(av), -np.cos(av) * np.cos(inc), lateral * np.cos(av) * np.sin(inc)])
+    """Unit cup axis (out of the opening) in the pelvis frame (x anterior, y superior, z right), radiographic
+    (Murray 1993). One definition for both packages: :func:`contact.placement.cup_axis_in_pelvis`."""
+    from contact.placement import cup_axis_in_pelvis as axis
+
+    return axis(inclination_deg, anteversion_deg, side)
 
 
 def _add_implant_sites(spec: mujoco.MjSpec, implant: ImplantConfig) -> None:

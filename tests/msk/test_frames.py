@@ -1,5 +1,5 @@
 """Reporting frames: Bergmann/OrthoLoad axes by their anatomical meaning, left-side mirroring, the contact point on
-the head, and the two cup-axis implementations (msk.model for the MJCF site, contact.placement for the liner)
+the head, and the cup axis (Murray's radiographic definitions; msk.model's MJCF site and contact.placement's liner)
 agreeing with each other and with the compiled model."""
 
 from __future__ import annotations
@@ -59,14 +59,21 @@ ANGLES = [(40.0, 15.0), (55.0, 0.0), (30.0, 25.0), (0.0, 10.0), (90.0, 0.0)]
 
 
 @pytest.mark.parametrize("side", ["r", "l"])
-def test_two_cup_axis_implementations_agree(side):
-    """msk.model (MJCF cup site) and contact.placement (liner frame) compute the same Murray axis; the liner frame's
-    +z (toward the dome) is its negative."""
+def test_cup_axis_satisfies_murrays_radiographic_definitions(side):
+    """Murray 1993, radiographic: anteversion = angle between the cup axis and the coronal plane (x = 0);
+    inclination = angle between the axis' projection on the coronal plane and the longitudinal (y) axis; the
+    axis points out of the opening: inferior, lateral (+z right, -z left), anterior. The liner frame's +z (toward
+    the dome) is its negative, and msk.model uses the same definition."""
+    lateral = 1.0 if side == "r" else -1.0
     for inc, av in ANGLES:
-        a = model_cup_axis(inc, av, side)
-        np.testing.assert_allclose(a, contact_cup_axis(inc, av, side), rtol=0, atol=1e-15)
-        np.testing.assert_allclose(pelvis_from_liner(inc, av, side)[:, 2], -a, atol=1e-15)
+        a = contact_cup_axis(inc, av, side)
         assert np.linalg.norm(a) == pytest.approx(1.0, abs=1e-15)
+        assert np.degrees(np.arcsin(a[0])) == pytest.approx(av, abs=1e-9)
+        coronal = np.array([0.0, a[1], a[2]])
+        if np.linalg.norm(coronal) > 1e-12:
+            assert np.degrees(np.arctan2(lateral * a[2], -a[1])) == pytest.approx(inc, abs=1e-9)
+        np.testing.assert_allclose(pelvis_from_liner(inc, av, side)[:, 2], -a, atol=1e-15)
+        np.testing.assert_array_equal(model_cup_axis(inc, av, side), a)
 
 
 def test_compiled_cup_site_points_along_the_cup_axis():
