@@ -15,11 +15,23 @@ from typing import TextIO
 import numpy as np
 
 from .errors import MotionFormatError, MskError, OutputExistsError
+from .report import (
+    cycle_percent,
+    hip_table,
+    liner_dict,
+    liner_summary,
+    msk_summary,
+    peak_frame,
+    print_cartilage,
+    print_liner,
+    print_msk,
+    write_contact_outputs,
+)
 
 GRAVITY = 9.81  # [m/s^2], as in MyoLeg (opt.gravity)
 
-__all__ = ["prepare_output_dir", "TqdmProgress", "read_force_history", "liner_summary", "write_contact_outputs",
-           "load_motion", "hip_table", "msk_summary", "write_replay", "run_simulate", "run_liner", "run_hipstress"]
+__all__ = ["prepare_output_dir", "TqdmProgress", "read_force_history", "load_motion", "pelvis_from_femur",
+           "write_replay", "run_simulate", "run_liner", "run_hipstress"]
 
 
 def prepare_output_dir(path: Path, *, overwrite: bool) -> Path:
@@ -111,59 +123,6 @@ def read_force_history(path: Path, columns=None) -> tuple[np.ndarray, np.ndarray
     return np.asarray(time, dtype=float), force, tuple(columns)
 
 
-def _cycle_percent(time: np.ndarray) -> np.ndarray:
-    span = time[-1] - time[0]
-    return 100.0 * (time - time[0]) / span if span > 0 else np.zeros_like(time)
-
-
-def peak_frame(series) -> int:
-    """Frame of the highest peak pressure among converged frames (a FAILED frame's pressures are no equilibrium)."""
-    ok = np.asarray(series.status) == 0
-    if not ok.any():
-        from contact.errors import LoadError
-
-        raise LoadError(f"no frame of the {series.n_frames}-frame contact history reached equilibrium")
-    return int(np.argmax(np.where(ok, series.peak_pressure, -np.inf)))
-
-
-def liner_summary(series, time: np.ndarray, seconds: float) -> dict:
-    """The liner_* keys of summary.json from a ContactSeries (MPa, %, s); peaks over converged frames."""
-    k = peak_frame(series)
-    return {
-        "liner_peak_pressure_mpa": float(series.peak_pressure[k] * 1e-6),
-        "liner_peak_time_s": float(time[k]),
-        "liner_mean_pressure_mpa_at_peak": float(series.mean_pressure[k] * 1e-6),
-        "liner_contact_area_mm2_at_peak": float(series.contact_area[k] * 1e6),
-        "liner_contact_area_pct_at_peak": float(series.contact_fraction[k] * 100.0),
-        "liner_peak_interior_pressure_mpa": float(series.peak_interior[series.status == 0].max(initial=0.0) * 1e-6),
-        "liner_edge_loading_frames": int(np.count_nonzero(series.edge_loading)),
-        "liner_max_residual": float(series.residual.max(initial=0.0)),
-        "liner_failed_frames": [int(i) for i in np.flatnonzero(series.status == 2)],
-        "liner_seconds_per_frame": float(seconds / max(series.n_frames, 1)),
-    }
-
-
-def write_contact_outputs(out: Path, stem: str, time: np.ndarray, series, *, title: str) -> list[Path]:
-    """Per-frame contact table as CSV and .sto plus a PNG of pressure and area over the cycle."""
-    from .record.plots import plot_contact
-    from .record.tables import write_csv, write_sto
-
-    names, values = series.table()
-    paths = [write_csv(out / f"{stem}.csv", time, names, values),
-             write_sto(out / f"{stem}.sto", time, names, values, name=stem)]
-    paths.append(plot_contact(out / f"{stem}.png", _cycle_percent(time), series.peak_pressure * 1e-6,
-                              series.mean_pressure * 1e-6, series.contact_fraction * 100.0, title=title))
-    return paths
-
-
-def _print_rows(stream: TextIO, title: str, rows: list[tuple[str, str]]) -> None:
-    width = max(len(k) for k, _ in rows)
-    stream.write(f"\n{title}\n" + "-" * len(title) + "\n")
-    for k, v in rows:
-        stream.write(f"  {k:<{width}}  {v}\n")
-    stream.flush()
-
-
 def run_liner(args, *, stream: TextIO = sys.stdout) -> dict:
     """``msk liner``: liner contact from a force history file; writes liner_contact.{csv,sto,png}, summary.json."""
     from contact.liner import build_liner, liner_contact_history
@@ -190,33 +149,12 @@ def run_liner(args, *, stream: TextIO = sys.stdout) -> dict:
     seconds = time_module.perf_counter() - t0
     progress.close()
     summary = {"source": str(args.forces), "force_columns": list(cols), "force_frame": args.frame,
-               "n_frames": int(time.size), "liner": _liner_dict(geometry, args), **liner_summary(series, time, seconds)}
+               "n_frames": int(time.size), "liner": liner_dict(geometry, args), **liner_summary(series, time, seconds)}
     write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
     write_summary_json(out / "summary.json", summary)
-    _print_liner(stream, summary)
+    print_liner(stream, summary)
     stream.write(f"\nwrote {out}/liner_contact.csv, .sto, .png and summary.json\n")
     return summary
-
-
-def _liner_dict(geometry, args) -> dict:
-    return {"head_diameter_mm": geometry.head_diameter_mm, "radial_clearance_mm": geometry.radial_clearance_mm,
-            "thickness_mm": geometry.thickness_mm, "cup_outer_diameter_mm": geometry.cup_outer_diameter_mm,
-            "n_faces": int(geometry.n_faces), "cup_inclination_deg": args.cup_inclination_deg,
-            "cup_anteversion_deg": args.cup_anteversion_deg}
-
-
-def _print_liner(stream: TextIO, s: dict) -> None:
-    _print_rows(stream, "Liner contact (linear UHMWPE springs, 3-D Newton)", [
-        ("peak pressure", f"{s['liner_peak_pressure_mpa']:.2f} MPa at t = {s['liner_peak_time_s']:.3f} s"),
-        ("mean pressure at peak", f"{s['liner_mean_pressure_mpa_at_peak']:.2f} MPa"),
-        ("contact area at peak", f"{s['liner_contact_area_mm2_at_peak']:.0f} mm^2 "
-                                 f"({s['liner_contact_area_pct_at_peak']:.1f} % of the bearing surface)"),
-        ("edge-loaded frames", f"{s['liner_edge_loading_frames']}"),
-        ("frames without equilibrium", f"{s['liner_failed_frames'] or 'none'} (load beyond the rim; excluded)"
-         if s["liner_failed_frames"] else "none"),
-        ("max residual |r|/|F|", f"{s['liner_max_residual']:.1e}"),
-        ("time per frame", f"{s['liner_seconds_per_frame'] * 1e3:.2f} ms"),
-    ])
 
 
 def run_hipstress(args, *, stream: TextIO = sys.stdout) -> dict:
@@ -242,80 +180,6 @@ def load_motion(args, model):
     from .motions import builtin_motion
 
     return builtin_motion(args.motion, side=args.side, n_frames=args.frames, model=model)
-
-
-def hip_table(result) -> tuple[list[str], np.ndarray]:
-    """Per-frame hip and knee loads: OpenSim-style column names, SI units (N), force on the femoral head."""
-    cols: dict[str, np.ndarray] = {}
-    for side in ("r", "l"):
-        hip = getattr(result.reactions, f"hip_{side}")
-        if hip is None:
-            continue
-        for frame, arr in (("in_pelvis", hip.force_pelvis), ("in_femur", hip.force_femur),
-                           ("in_bergmann", hip.force_bergmann)):
-            for j, axis in enumerate("xyz"):
-                cols[f"hip_{side}_on_femur_{frame}_f{axis}"] = arr[:, j]
-        for j, axis in enumerate("xyz"):
-            cols[f"hip_{side}_contact_point_in_femur_p{axis}"] = hip.contact_point_femur[:, j]
-        cols[f"hip_{side}_force_magnitude"] = hip.magnitude
-    for side in ("r", "l"):
-        knee = getattr(result.reactions, f"knee_{side}")
-        if knee is None:
-            continue
-        for j, axis in enumerate("xyz"):
-            cols[f"knee_{side}_on_tibia_in_tibia_f{axis}"] = knee.force_tibia[:, j]
-        cols[f"knee_{side}_compressive"] = knee.compressive
-        cols[f"knee_{side}_shear_anterior"] = knee.shear_anterior
-        cols[f"knee_{side}_shear_lateral"] = knee.shear_lateral
-    for j, axis in enumerate("xyz"):
-        cols[f"pelvis_residual_f{axis}"] = result.residual_force[:, j]
-    for j, axis in enumerate("xyz"):
-        cols[f"pelvis_residual_m{axis}"] = result.residual_moment[:, j]
-    cols["max_abs_reserve"] = np.max(np.abs(result.reserves), axis=1)
-    return list(cols), np.column_stack(list(cols.values()))
-
-
-def msk_summary(result, wall_seconds: float) -> dict:
-    """The musculoskeletal keys of summary.json (%BW, s, N, N m)."""
-    hip, knee = result.hip, result.knee
-    hip_bw = hip.magnitude_bw
-    k = int(np.nanargmax(hip_bw))
-    berg = 100.0 * hip.force_bergmann[k] / result.body_weight
-    n = int(result.time.size)
-    return {
-        "motion": result.motion_name,
-        "side": result.side,
-        "criterion": result.criterion,
-        "body_weight_n": float(result.body_weight),
-        "n_frames": n,
-        "duration_s": float(result.time[-1] - result.time[0]),
-        "hip_contact_peak_bw": float(hip_bw[k]),
-        "hip_contact_peak_time_s": float(result.time[k]),
-        "hip_contact_peak_bergmann_bw": [float(v) for v in berg],
-        "knee_contact_peak_bw": float(np.nanmax(knee.magnitude_bw)),
-        "knee_contact_peak_time_s": float(result.time[int(np.nanargmax(knee.magnitude_bw))]),
-        "max_reserve_nm": float(np.nanmax(np.abs(result.reserves))),
-        "max_pelvis_residual_n": float(np.max(np.linalg.norm(result.residual_force, axis=1))),
-        "max_pelvis_residual_nm": float(np.max(np.linalg.norm(result.residual_moment, axis=1))),
-        "so_failed_frames": [int(i) for i in result.failed_frames],
-        "so_seconds_per_frame": float(result.timings.static_optimization / max(n, 1)),
-        "msk_seconds": float(result.timings.total),
-        "wall_seconds": float(wall_seconds),
-    }
-
-
-def _print_msk(stream: TextIO, s: dict) -> None:
-    b = s["hip_contact_peak_bergmann_bw"]
-    _print_rows(stream, f"Musculoskeletal loads: {s['motion']}, {s['side']} side, {s['n_frames']} frames "
-                        f"(body weight {s['body_weight_n']:.0f} N)", [
-        ("hip contact peak", f"{s['hip_contact_peak_bw']:.0f} %BW at t = {s['hip_contact_peak_time_s']:.3f} s "
-                             f"(Bergmann x {b[0]:+.0f}, y {b[1]:+.0f}, z {b[2]:+.0f} %BW)"),
-        ("knee contact peak", f"{s['knee_contact_peak_bw']:.0f} %BW at t = {s['knee_contact_peak_time_s']:.3f} s"),
-        ("max reserve torque", f"{s['max_reserve_nm']:.3g} N m"),
-        ("max pelvis residual", f"{s['max_pelvis_residual_n']:.3g} N, {s['max_pelvis_residual_nm']:.3g} N m"),
-        ("failed SO frames", f"{s['so_failed_frames'] or 'none'}"),
-        ("static optimisation", f"{s['so_seconds_per_frame'] * 1e3:.2f} ms/frame"),
-    ])
 
 
 def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
@@ -349,7 +213,7 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     summary = msk_summary(result, 0.0)
     summary["source"] = motion.source or motion.name
     time = result.time
-    cycle = result.cycle_percent if result.cycle_percent is not None else _cycle_percent(time)
+    cycle = result.cycle_percent if result.cycle_percent is not None else cycle_percent(time)
 
     names, values = hip_table(result)
     write_sto(out / "hip_contact.sto", time, names, values, name="hip_contact")
@@ -371,7 +235,7 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
                                        cup_anteversion_deg=args.cup_anteversion_deg, side=args.side, progress=bar)
         bar.close()
         summary.update(liner_summary(series, time, time_module.perf_counter() - t0))
-        summary["liner"] = _liner_dict(geometry, args)
+        summary["liner"] = liner_dict(geometry, args)
         write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
         contact = ("liner", liner)
     elif args.liner and args.hip == "natural":
@@ -388,11 +252,11 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
         summary["replay_seconds"] = time_module.perf_counter() - t0
     summary["wall_seconds"] = time_module.perf_counter() - t_start
     write_summary_json(out / "summary.json", summary)
-    _print_msk(stream, summary)
+    print_msk(stream, summary)
     if "liner_peak_pressure_mpa" in summary:
-        _print_liner(stream, summary)
+        print_liner(stream, summary)
     if "cartilage_peak_pressure_mpa" in summary:
-        _print_cartilage(stream, summary)
+        print_cartilage(stream, summary)
     stream.write(f"\nwrote results to {out}/ in {summary['wall_seconds']:.1f} s\n")
     if viewer_error is not None:
         raise viewer_error
@@ -450,7 +314,7 @@ def _natural_hip(args, model, result, summary, out, time):
 
     write_csv(out / "cartilage_contact.csv", time, names, values)
     write_sto(out / "cartilage_contact.sto", time, names, values, name="cartilage_contact")
-    plot_contact(out / "cartilage_contact.png", _cycle_percent(time), series.peak_pressure * 1e-6,
+    plot_contact(out / "cartilage_contact.png", cycle_percent(time), series.peak_pressure * 1e-6,
                  series.mean_pressure * 1e-6, series.contact_area / cartilage.cartilage_area * 100.0,
                  title="Cartilage contact (natural hip)", area_label="contact area [% of acetabular cartilage]")
     hs_names, hs_values = analytic.table()
@@ -475,17 +339,6 @@ class _CartilageSurface:
             v = v * np.array([1.0, 1.0, -1.0])
             f = f[:, ::-1]
         return cls(v, f, np.eye(3))
-
-
-def _print_cartilage(stream: TextIO, s: dict) -> None:
-    _print_rows(stream, "Natural hip: cartilage DEA and analytic hip stress", [
-        ("cartilage peak pressure", f"{s['cartilage_peak_pressure_mpa']:.2f} MPa at t = "
-                                    f"{s['cartilage_peak_time_s']:.3f} s"),
-        ("mean pressure at peak", f"{s['cartilage_mean_pressure_mpa_at_peak']:.2f} MPa"),
-        ("contact area ratio at peak", f"{s['cartilage_contact_area_ratio_pct_at_peak']:.1f} %"),
-        ("analytic (Iglic) peak", f"{s['hipstress_peak_pressure_mpa']:.2f} MPa"),
-        ("time per frame", f"{s['cartilage_seconds_per_frame'] * 1e3:.2f} ms"),
-    ])
 
 
 def write_replay(path, model, result, series, contact, summary, *, spawn=False, connect=None):

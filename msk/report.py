@@ -1,0 +1,173 @@
+"""Reports of a run: summary.json keys, per-frame hip table, contact tables and plots, the printed summary tables.
+
+Consumes the stages' results (duck-typed on their attributes); used by :mod:`msk.app`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TextIO
+
+import numpy as np
+
+__all__ = ["cycle_percent", "peak_frame", "liner_summary", "liner_dict", "write_contact_outputs", "hip_table",
+           "msk_summary", "print_rows", "print_msk", "print_liner", "print_cartilage"]
+
+
+def cycle_percent(time: np.ndarray) -> np.ndarray:
+    span = time[-1] - time[0]
+    return 100.0 * (time - time[0]) / span if span > 0 else np.zeros_like(time)
+
+
+def peak_frame(series) -> int:
+    """Frame of the highest peak pressure among converged frames (a FAILED frame's pressures are no equilibrium)."""
+    ok = np.asarray(series.status) == 0
+    if not ok.any():
+        from contact.errors import LoadError
+
+        raise LoadError(f"no frame of the {series.n_frames}-frame contact history reached equilibrium")
+    return int(np.argmax(np.where(ok, series.peak_pressure, -np.inf)))
+
+
+def liner_summary(series, time: np.ndarray, seconds: float) -> dict:
+    """The liner_* keys of summary.json from a ContactSeries (MPa, %, s); peaks over converged frames."""
+    k = peak_frame(series)
+    return {
+        "liner_peak_pressure_mpa": float(series.peak_pressure[k] * 1e-6),
+        "liner_peak_time_s": float(time[k]),
+        "liner_mean_pressure_mpa_at_peak": float(series.mean_pressure[k] * 1e-6),
+        "liner_contact_area_mm2_at_peak": float(series.contact_area[k] * 1e6),
+        "liner_contact_area_pct_at_peak": float(series.contact_fraction[k] * 100.0),
+        "liner_peak_interior_pressure_mpa": float(series.peak_interior[series.status == 0].max(initial=0.0) * 1e-6),
+        "liner_edge_loading_frames": int(np.count_nonzero(series.edge_loading)),
+        "liner_max_residual": float(series.residual.max(initial=0.0)),
+        "liner_failed_frames": [int(i) for i in np.flatnonzero(series.status == 2)],
+        "liner_seconds_per_frame": float(seconds / max(series.n_frames, 1)),
+    }
+
+
+def write_contact_outputs(out: Path, stem: str, time: np.ndarray, series, *, title: str) -> list[Path]:
+    """Per-frame contact table as CSV and .sto plus a PNG of pressure and area over the cycle."""
+    from .record.plots import plot_contact
+    from .record.tables import write_csv, write_sto
+
+    names, values = series.table()
+    paths = [write_csv(out / f"{stem}.csv", time, names, values),
+             write_sto(out / f"{stem}.sto", time, names, values, name=stem)]
+    paths.append(plot_contact(out / f"{stem}.png", cycle_percent(time), series.peak_pressure * 1e-6,
+                              series.mean_pressure * 1e-6, series.contact_fraction * 100.0, title=title))
+    return paths
+
+
+def print_rows(stream: TextIO, title: str, rows: list[tuple[str, str]]) -> None:
+    width = max(len(k) for k, _ in rows)
+    stream.write(f"\n{title}\n" + "-" * len(title) + "\n")
+    for k, v in rows:
+        stream.write(f"  {k:<{width}}  {v}\n")
+    stream.flush()
+
+
+def liner_dict(geometry, args) -> dict:
+    return {"head_diameter_mm": geometry.head_diameter_mm, "radial_clearance_mm": geometry.radial_clearance_mm,
+            "thickness_mm": geometry.thickness_mm, "cup_outer_diameter_mm": geometry.cup_outer_diameter_mm,
+            "n_faces": int(geometry.n_faces), "cup_inclination_deg": args.cup_inclination_deg,
+            "cup_anteversion_deg": args.cup_anteversion_deg}
+
+
+def print_liner(stream: TextIO, s: dict) -> None:
+    print_rows(stream, "Liner contact (linear UHMWPE springs, 3-D Newton)", [
+        ("peak pressure", f"{s['liner_peak_pressure_mpa']:.2f} MPa at t = {s['liner_peak_time_s']:.3f} s"),
+        ("mean pressure at peak", f"{s['liner_mean_pressure_mpa_at_peak']:.2f} MPa"),
+        ("contact area at peak", f"{s['liner_contact_area_mm2_at_peak']:.0f} mm^2 "
+                                 f"({s['liner_contact_area_pct_at_peak']:.1f} % of the bearing surface)"),
+        ("edge-loaded frames", f"{s['liner_edge_loading_frames']}"),
+        ("frames without equilibrium", f"{s['liner_failed_frames'] or 'none'} (load beyond the rim; excluded)"
+         if s["liner_failed_frames"] else "none"),
+        ("max residual |r|/|F|", f"{s['liner_max_residual']:.1e}"),
+        ("time per frame", f"{s['liner_seconds_per_frame'] * 1e3:.2f} ms"),
+    ])
+
+
+def hip_table(result) -> tuple[list[str], np.ndarray]:
+    """Per-frame hip and knee loads: OpenSim-style column names, SI units (N), force on the femoral head."""
+    cols: dict[str, np.ndarray] = {}
+    for side in ("r", "l"):
+        hip = getattr(result.reactions, f"hip_{side}")
+        if hip is None:
+            continue
+        for frame, arr in (("in_pelvis", hip.force_pelvis), ("in_femur", hip.force_femur),
+                           ("in_bergmann", hip.force_bergmann)):
+            for j, axis in enumerate("xyz"):
+                cols[f"hip_{side}_on_femur_{frame}_f{axis}"] = arr[:, j]
+        for j, axis in enumerate("xyz"):
+            cols[f"hip_{side}_contact_point_in_femur_p{axis}"] = hip.contact_point_femur[:, j]
+        cols[f"hip_{side}_force_magnitude"] = hip.magnitude
+    for side in ("r", "l"):
+        knee = getattr(result.reactions, f"knee_{side}")
+        if knee is None:
+            continue
+        for j, axis in enumerate("xyz"):
+            cols[f"knee_{side}_on_tibia_in_tibia_f{axis}"] = knee.force_tibia[:, j]
+        cols[f"knee_{side}_compressive"] = knee.compressive
+        cols[f"knee_{side}_shear_anterior"] = knee.shear_anterior
+        cols[f"knee_{side}_shear_lateral"] = knee.shear_lateral
+    for j, axis in enumerate("xyz"):
+        cols[f"pelvis_residual_f{axis}"] = result.residual_force[:, j]
+    for j, axis in enumerate("xyz"):
+        cols[f"pelvis_residual_m{axis}"] = result.residual_moment[:, j]
+    cols["max_abs_reserve"] = np.max(np.abs(result.reserves), axis=1)
+    return list(cols), np.column_stack(list(cols.values()))
+
+
+def msk_summary(result, wall_seconds: float) -> dict:
+    """The musculoskeletal keys of summary.json (%BW, s, N, N m)."""
+    hip, knee = result.hip, result.knee
+    hip_bw = hip.magnitude_bw
+    k = int(np.nanargmax(hip_bw))
+    berg = 100.0 * hip.force_bergmann[k] / result.body_weight
+    n = int(result.time.size)
+    return {
+        "motion": result.motion_name,
+        "side": result.side,
+        "criterion": result.criterion,
+        "body_weight_n": float(result.body_weight),
+        "n_frames": n,
+        "duration_s": float(result.time[-1] - result.time[0]),
+        "hip_contact_peak_bw": float(hip_bw[k]),
+        "hip_contact_peak_time_s": float(result.time[k]),
+        "hip_contact_peak_bergmann_bw": [float(v) for v in berg],
+        "knee_contact_peak_bw": float(np.nanmax(knee.magnitude_bw)),
+        "knee_contact_peak_time_s": float(result.time[int(np.nanargmax(knee.magnitude_bw))]),
+        "max_reserve_nm": float(np.nanmax(np.abs(result.reserves))),
+        "max_pelvis_residual_n": float(np.max(np.linalg.norm(result.residual_force, axis=1))),
+        "max_pelvis_residual_nm": float(np.max(np.linalg.norm(result.residual_moment, axis=1))),
+        "so_failed_frames": [int(i) for i in result.failed_frames],
+        "so_seconds_per_frame": float(result.timings.static_optimization / max(n, 1)),
+        "msk_seconds": float(result.timings.total),
+        "wall_seconds": float(wall_seconds),
+    }
+
+
+def print_msk(stream: TextIO, s: dict) -> None:
+    b = s["hip_contact_peak_bergmann_bw"]
+    print_rows(stream, f"Musculoskeletal loads: {s['motion']}, {s['side']} side, {s['n_frames']} frames "
+                        f"(body weight {s['body_weight_n']:.0f} N)", [
+        ("hip contact peak", f"{s['hip_contact_peak_bw']:.0f} %BW at t = {s['hip_contact_peak_time_s']:.3f} s "
+                             f"(Bergmann x {b[0]:+.0f}, y {b[1]:+.0f}, z {b[2]:+.0f} %BW)"),
+        ("knee contact peak", f"{s['knee_contact_peak_bw']:.0f} %BW at t = {s['knee_contact_peak_time_s']:.3f} s"),
+        ("max reserve torque", f"{s['max_reserve_nm']:.3g} N m"),
+        ("max pelvis residual", f"{s['max_pelvis_residual_n']:.3g} N, {s['max_pelvis_residual_nm']:.3g} N m"),
+        ("failed SO frames", f"{s['so_failed_frames'] or 'none'}"),
+        ("static optimisation", f"{s['so_seconds_per_frame'] * 1e3:.2f} ms/frame"),
+    ])
+
+
+def print_cartilage(stream: TextIO, s: dict) -> None:
+    print_rows(stream, "Natural hip: cartilage DEA and analytic hip stress", [
+        ("cartilage peak pressure", f"{s['cartilage_peak_pressure_mpa']:.2f} MPa at t = "
+                                    f"{s['cartilage_peak_time_s']:.3f} s"),
+        ("mean pressure at peak", f"{s['cartilage_mean_pressure_mpa_at_peak']:.2f} MPa"),
+        ("contact area ratio at peak", f"{s['cartilage_contact_area_ratio_pct_at_peak']:.1f} %"),
+        ("analytic (Iglic) peak", f"{s['hipstress_peak_pressure_mpa']:.2f} MPa"),
+        ("time per frame", f"{s['cartilage_seconds_per_frame'] * 1e3:.2f} ms"),
+    ])
