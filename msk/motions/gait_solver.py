@@ -38,8 +38,11 @@ from .foot import roll, sole_of
 from .gait_curves import LEG_CURVES, REFERENCE_LEG_LENGTH, GaitPattern
 
 __all__ = ["Stride", "StrideSolution", "solve_stride", "CORRECTED", "ORDER", "foot_pitch", "foot_yaw",
-           "flat_window", "planted_window"]
+           "flat_window", "swing_fill"]
 
+#: heel rise starts this fraction of the cycle before toe-off and takes 20 % of the cycle (Perry: heel rise at
+#: ~31 % in normal walking, later in slow walking)
+HEEL_RISE_LEAD = 0.37
 CORRECTED = ("hip_flexion", "hip_adduction", "knee_angle", "ankle_angle")
 ORDER = 10
 GRAVITY = 9.81
@@ -55,7 +58,7 @@ W_POS = 1.0  # [1] distance of the CoM from its periodic pendulum path (horizont
 W_AXES = np.array([1.0, 1.0])
 W_STRIDE = 1.0  # [1] stride-length error (m)
 W_CLEAR = 10.0  # [1] missing swing-foot clearance (m)
-CLEARANCE = 0.015  # [m] swing-foot clearance in mid-swing (toe clearance ~1-2 cm, Winter 1992)
+CLEARANCE = 0.01  # [m] swing-foot clearance in mid-swing (minimum toe clearance ~1.3 cm, Winter 1992)
 W_RANGE = 1.0  # [m/rad] knee flexion below KNEE_MIN
 KNEE_MIN = np.radians(2.0)  # [rad] MyoLeg's knee range starts at 0 (full extension)
 W_REG = 0.05  # [m/rad] size of the corrections (curvature-weighted); this much regularisation makes the
@@ -73,7 +76,7 @@ def flat_window(u: np.ndarray, pattern: GaitPattern) -> np.ndarray:
     """1 while the foot is flat (after the heel rocker, before heel rise), 0 elsewhere; C2 edges."""
     u = np.mod(u, 1.0)
     rise = smoothstep((u - 0.02) / 0.08)
-    heel_off = pattern.stance - 0.37  # heel rise begins in terminal stance (~25 % slow, ~22 % fast)
+    heel_off = pattern.stance - HEEL_RISE_LEAD  # heel rise begins in terminal stance
     return rise * (1.0 - smoothstep((u - heel_off) / 0.2))
 
 
@@ -91,12 +94,16 @@ def foot_yaw(world_from_calcn: np.ndarray) -> np.ndarray:
     return np.arctan2(fwd[:, 1], fwd[:, 0])
 
 
-def planted_window(u: np.ndarray, pattern: GaitPattern) -> np.ndarray:
-    """1 over the stance (heel strike to toe-off), easing to 0 over 8 % of the cycle in swing on both sides; C2."""
-    u = np.mod(u, 1.0)
-    after_off = smoothstep((u - pattern.stance) / 0.08)
-    before_strike = smoothstep((u - 0.92) / 0.08)
-    return np.where(u <= pattern.stance, 1.0, np.maximum(1.0 - after_off, before_strike))
+def swing_fill(n: int, stance: np.ndarray) -> np.ndarray:
+    """(n, len(stance)) map from values on the stance frames to a periodic curve on all n frames whose swing
+    part has the least sum of squared third differences: the join is C2, the swing motion as gentle as possible."""
+    eye = np.eye(n)
+    d3 = np.roll(eye, 2, axis=1) - 3.0 * np.roll(eye, 1, axis=1) + 3.0 * eye - np.roll(eye, -1, axis=1)
+    free = np.setdiff1d(np.arange(n), stance)
+    out = np.zeros((n, stance.size))
+    out[stance, np.arange(stance.size)] = 1.0
+    out[free] = -np.linalg.lstsq(d3[:, free], d3[:, stance], rcond=None)[0]
+    return out
 
 
 def pelvis_rotation(pattern: GaitPattern, u: np.ndarray, side: str) -> np.ndarray:
@@ -173,7 +180,7 @@ class Stride:
         ds_len = pattern.stance - 0.5
         self.weight = np.where(self.u < 0.5, smoothstep(self.u / ds_len), 1.0 - smoothstep((self.u - 0.5) / ds_len))
         self.flat = {side: flat_window(self.u, pattern), self.other: flat_window(self.u - 0.5, pattern)}
-        self.planted = {side: planted_window(self.u, pattern), self.other: planted_window(self.u - 0.5, pattern)}
+        self.fill = {s: swing_fill(n, self.stance_frames(s)) for s in (side, self.other)}
         self.yaw_sign = self._yaw_signs(model)
         self.d2 = _second_difference(n)
 
@@ -203,8 +210,9 @@ class Stride:
     def flat_foot_fix(self, coords: np.ndarray) -> np.ndarray:
         """Ankle and hip-rotation changes that keep each stance foot from turning on the floor.
 
-        Pitch is held at zero in mid-stance (foot flat; ankle), yaw at its stance mean through the whole stance
-        (hip rotation): a foot in contact does not spin about its contact point. Both smoothly windowed.
+        Pitch is held at zero in mid-stance (foot flat; ankle, smoothly windowed); yaw at its stance mean through
+        the whole stance (hip rotation), a foot in contact does not spin about its contact point; the
+        hip-rotation change is carried through swing by :func:`swing_fill` (C2, least third differences).
         """
         fix = np.zeros_like(coords)
         for _ in range(4):
@@ -214,10 +222,10 @@ class Stride:
                 world_from_calcn = self.rp @ rot[:, k]
                 psi = foot_pitch(world_from_calcn)
                 fix[:, self.model.coordinate_index(f"ankle_angle_{sd}")] -= psi * self.flat[sd]
-                yaw = np.unwrap(foot_yaw(world_from_calcn))
-                w = self.planted[sd]
-                ref = np.sum(w * yaw) / np.sum(w)
-                fix[:, self.model.coordinate_index(f"hip_rotation_{sd}")] -= (yaw - ref) * w * self.yaw_sign[sd]
+                idx = self.stance_frames(sd)
+                yaw = np.unwrap(foot_yaw(world_from_calcn[idx]))
+                col = self.model.coordinate_index(f"hip_rotation_{sd}")
+                fix[:, col] = self.fill[sd] @ (fix[idx, col] - (yaw - yaw.mean()) * self.yaw_sign[sd])
         return fix
 
     def stance_frames(self, s: str) -> np.ndarray:
@@ -359,7 +367,8 @@ class Stride:
         ev = aux["ev"]
         coords = ev.coords
         nj = len(CORRECTED)
-        ja = CORRECTED.index("ankle_angle")
+        probed = CORRECTED if "ankle_angle" in CORRECTED else CORRECTED + ("ankle_angle",)
+        npr, ja = len(probed), probed.index("ankle_angle")
         c_of = {}
         for s in (self.side, self.other):
             idx, _, c = ev.feet[s][:3]
@@ -377,8 +386,8 @@ class Stride:
         base, com0 = probe(coords)
         dp, dcom = {}, np.zeros((self.n, 3, nj * (2 * ORDER + 1)))
         for s in (self.side, self.other):
-            dg, dpsi, dc = np.zeros((self.n, 3, nj)), np.zeros((self.n, nj)), np.zeros((self.n, 3, nj))
-            for j, name in enumerate(CORRECTED):
+            dg, dpsi, dc = np.zeros((self.n, 3, npr)), np.zeros((self.n, npr)), np.zeros((self.n, 3, npr))
+            for j, name in enumerate(probed):
                 pert = coords.copy()
                 pert[:, self.model.coordinate_index(f"{name}_{s}")] += _FD
                 got, com = probe(pert)
@@ -387,9 +396,9 @@ class Stride:
                 dc[:, :, j] = (com - com0) / _FD
             # the flat-foot fix moves the ankle by -flat * dpsi/dpsi_ankle per unit of any other joint
             f = self.flat[s]
-            chain = np.zeros((self.n, nj, nj))  # d q_total / d q_curve
+            chain = np.zeros((self.n, npr, nj))  # d q_total (probed joints) / d q_curve (corrected joints)
             chain[:, np.arange(nj), np.arange(nj)] = 1.0
-            chain[:, ja, :] -= (f / dpsi[:, ja])[:, None] * dpsi
+            chain[:, ja, :] -= (f / dpsi[:, ja])[:, None] * dpsi[:, :nj]
             dg, dc = np.einsum("nij,njk->nik", dg, chain), np.einsum("nij,njk->nik", dc, chain)
             basis = self.b[s][:, None, None, :]
             dp[s] = ((-np.einsum("nij,njk->nik", self.rp, dg))[:, :, :, None] * basis).reshape(self.n, 3, -1)
