@@ -7,7 +7,7 @@
 * ``"one-leg-stance"``: static stance on the ``side`` foot (:mod:`msk.motions.stance`).
 
 Ground reactions come from the model's whole-body dynamics (:mod:`msk.motions.grf`), so the residual wrench of
-inverse dynamics is round-off by construction.
+inverse dynamics is round-off by construction. Walking strides are solved once per model and cached.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from ..motion import Motion
 __all__ = ["BUILTIN_MOTIONS", "builtin_motion"]
 
 BUILTIN_MOTIONS = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
+
 
 def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=None) -> Motion:
     """The built-in motion ``name`` (one of :data:`BUILTIN_MOTIONS`) for ``model`` (default: generic MyoLeg).
