@@ -30,6 +30,7 @@ BENCHMARKS = [
     "scripts/bench_pipeline.py",
     "scripts/bench_replay.py",
     "scripts/compare_opensim.py",
+    "scripts/bench_main_job.py",
 ]
 PACKAGES = ["numpy", "scipy", "mujoco", "myo-sim", "casadi", "trimesh", "rerun-sdk", "dask", "opensim"]
 
