@@ -20,7 +20,7 @@ from scipy.interpolate import CubicSpline
 
 from ..motion import Motion
 from .gait_curves import GaitPattern
-from .gait_solver import StrideSolution, pelvis_rotation, solve_stride
+from .gait_solver import StrideSolution, cop_fraction, pelvis_rotation, solve_stride
 
 __all__ = ["GaitLoading", "gait_motion_kinematics", "stride_solution"]
 
@@ -67,8 +67,7 @@ def gait_motion_kinematics(model, pattern: GaitPattern, side: str,
     w_right = np.interp(np.mod(phase, 1.0), np.append(sol.u, 1.0), np.append(sol.weight, sol.weight[0]))
     w_side = w_right if side == "r" else 1.0 - w_right
     other = "l" if side == "r" else "r"
-    progress = np.stack([np.clip(u / pattern.stance, 0.0, 1.0),
-                         np.clip(np.mod(u - 0.5, 1.0) / pattern.stance, 0.0, 1.0)], axis=1)
+    progress = cop_fraction(np.stack([u / pattern.stance, np.mod(u - 0.5, 1.0) / pattern.stance], axis=1))
     motion = Motion(time=u * sol.period, coordinate_names=model.coordinate_names, coordinates=coords,
                     pelvis_position=pelvis, pelvis_rotation=pelvis_rotation(pattern, np.mod(phase, 1.0), "r"),
                     name=pattern.name, source=f"built-in {pattern.name} (msk.motions.gait; {side} heel strike to "

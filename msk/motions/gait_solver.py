@@ -32,17 +32,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..motion import WORLD_FROM_OPENSIM
+from .angmom import angular_momentum_cop_shift
 from .curves import smoothstep
 from .fk import euler_pelvis, full_coordinates, poses_in_pelvis
 from .foot import roll, sole_of
 from .gait_curves import LEG_CURVES, REFERENCE_LEG_LENGTH, GaitPattern
 
-__all__ = ["Stride", "StrideSolution", "solve_stride", "CORRECTED", "ORDER", "foot_pitch", "foot_yaw",
+__all__ = ["cop_fraction", "Stride", "StrideSolution", "solve_stride", "CORRECTED", "ORDER", "foot_pitch", "foot_yaw",
            "flat_window", "swing_fill"]
 
 #: heel rise starts this fraction of the cycle before toe-off and takes 20 % of the cycle (Perry: heel rise at
 #: ~31 % in normal walking, later in slow walking)
 HEEL_RISE_LEAD = 0.37
+FLAT_START = 0.0
+FLAT_RISE = 0.14
+HEEL_RISE = 0.2
+COP_HEEL = 0.0
+COP_TOE = 1.0
 CORRECTED = ("hip_flexion", "hip_adduction", "knee_angle", "ankle_angle")
 ORDER = 10
 GRAVITY = 9.81
@@ -63,7 +69,16 @@ W_RANGE = 1.0  # [m/rad] knee flexion below KNEE_MIN
 KNEE_MIN = np.radians(2.0)  # [rad] MyoLeg's knee range starts at 0 (full extension)
 W_REG = 0.05  # [m/rad] size of the corrections (curvature-weighted); this much regularisation makes the
 #: problem well posed: the result no longer depends on tiny perturbations (e.g. MyoLeg's left/right asymmetry)
+OUTER = 2  # outer passes updating the angular-momentum CoP shift
+SWING_FILLED = ("hip_flexion", "hip_adduction", "knee_angle")
 _FD = 1e-6  # [rad] finite-difference step of the contact-point Jacobian
+
+
+def cop_fraction(s) -> np.ndarray:
+    """Design centre of pressure along the sole (0 heel end, 1 toe end) at stance fraction ``s`` in [0, 1]:
+    from the heel pad (:data:`COP_HEEL`) at heel strike to the toe pads (:data:`COP_TOE`) at toe-off, uniformly
+    (Perry ch. 19: under the metatarsal heads, ~70 % of the foot, at heel rise)."""
+    return COP_HEEL + (COP_TOE - COP_HEEL) * np.clip(np.asarray(s, dtype=np.float64), 0.0, 1.0)
 
 
 def foot_pitch(world_from_calcn: np.ndarray) -> np.ndarray:
@@ -75,9 +90,9 @@ def foot_pitch(world_from_calcn: np.ndarray) -> np.ndarray:
 def flat_window(u: np.ndarray, pattern: GaitPattern) -> np.ndarray:
     """1 while the foot is flat (after the heel rocker, before heel rise), 0 elsewhere; C2 edges."""
     u = np.mod(u, 1.0)
-    rise = smoothstep((u - 0.02) / 0.08)
+    rise = smoothstep((u - FLAT_START) / FLAT_RISE)
     heel_off = pattern.stance - HEEL_RISE_LEAD  # heel rise begins in terminal stance
-    return rise * (1.0 - smoothstep((u - heel_off) / 0.2))
+    return rise * (1.0 - smoothstep((u - heel_off) / HEEL_RISE))
 
 
 def leg_length(model) -> float:
@@ -181,8 +196,14 @@ class Stride:
         self.weight = np.where(self.u < 0.5, smoothstep(self.u / ds_len), 1.0 - smoothstep((self.u - 0.5) / ds_len))
         self.flat = {side: flat_window(self.u, pattern), self.other: flat_window(self.u - 0.5, pattern)}
         self.fill = {s: swing_fill(n, self.stance_frames(s)) for s in (side, self.other)}
+        # per corrected joint (len(CORRECTED), n, 2 ORDER + 1): the corrections of SWING_FILLED joints act in
+        # stance only and are carried through swing by the least-jerk fill (no free ringing of the swing leg)
+        self.b = {s: np.stack([self.fill[s] @ self.b[s][self.stance_frames(s)] if name in SWING_FILLED
+                               else self.b[s] for name in CORRECTED]) for s in (side, self.other)}
         self.yaw_sign = self._yaw_signs(model)
         self.d2 = _second_difference(n)
+        #: [m] (n, 2) CoP shift of the whole-body angular momentum (held per outer pass, see solve_stride)
+        self.cop_shift = np.zeros((n, 2))
 
     def _yaw_signs(self, model) -> dict[str, float]:
         """Sign of d(foot yaw)/d(hip rotation) for each leg at the neutral pose (the left axis is mirrored)."""
@@ -203,7 +224,7 @@ class Stride:
             for name in LEG_CURVES:
                 named[f"{name}_{s}"] = np.radians(self.pattern.leg[name](self.u - shift))
             for j, name in enumerate(CORRECTED):
-                named[f"{name}_{s}"] = named[f"{name}_{s}"] + self.b[s] @ x[j]
+                named[f"{name}_{s}"] = named[f"{name}_{s}"] + self.b[s][j] @ x[j]
         coords = full_coordinates(self.model, named, self.n)
         return coords + self.flat_foot_fix(coords)
 
@@ -288,7 +309,7 @@ class Stride:
             sole = self.soles[s]
             heel = np.einsum("nij,j->ni", world_from_calcn, np.array([sole.heel[0], sole.heel[1], sole.z]))
             toe = np.einsum("nij,j->ni", world_from_calcn, np.array([sole.toe[0], sole.toe[1], sole.z]))
-            lam = np.linspace(0.0, 1.0, idx.size)[:, None]
+            lam = cop_fraction(np.linspace(0.0, 1.0, idx.size))[:, None]
             out.append(self._per_frame(ev, s, calcn_pos + heel + lam * (toe - heel), prints))
         w = self.weight[:, None]
         return w * out[0] + (1.0 - w) * out[1]
@@ -306,10 +327,11 @@ class Stride:
         omega2 = (GRAVITY + acc[:, 2]) / com[:, 2]
         # horizontal: the periodic CoM path that obeys the pendulum about the design CoP path exactly,
         # (D2 / dt^2 - omega^2) drift* = -omega^2 (cop - stride u), and the distance of the CoM from it
+        cop = self.cop_path(ev)[:, :2] - self.cop_shift
         target = np.linalg.solve(self.d2 / dt**2 - np.diag(omega2),
-                                 -omega2[:, None] * (self.cop_path(ev)[:, :2] - np.outer(self.u, stride[:2])))
+                                 -omega2[:, None] * (cop - np.outer(self.u, stride[:2])))
         horizontal = drift[:, :2] - target
-        pendulum = acc[:, :2] - omega2[:, None] * (com[:, :2] - self.cop_path(ev)[:, :2])
+        pendulum = acc[:, :2] - omega2[:, None] * (com[:, :2] - cop)
         vertical = acc[:, 2] - self.vertical_target()
         w_ds = W_DS * (T_DS_REF / ((self.pattern.stance - 0.5) * period)) ** 2 / np.sqrt(2 * self.ds.size)
         w_dyn = W_DYN / np.sqrt(self.n)
@@ -400,7 +422,7 @@ class Stride:
             chain[:, np.arange(nj), np.arange(nj)] = 1.0
             chain[:, ja, :] -= (f / dpsi[:, ja])[:, None] * dpsi[:, :nj]
             dg, dc = np.einsum("nij,njk->nik", dg, chain), np.einsum("nij,njk->nik", dc, chain)
-            basis = self.b[s][:, None, None, :]
+            basis = np.moveaxis(self.b[s], 0, 1)[:, None]  # (n, 1, joint, coefficient)
             dp[s] = ((-np.einsum("nij,njk->nik", self.rp, dg))[:, :, :, None] * basis).reshape(self.n, 3, -1)
             dcom += (np.einsum("nij,njk->nik", self.rp, dc)[:, :, :, None] * basis).reshape(self.n, 3, -1)
         e1 = dp[self.side][self.ds] - dp[self.other][self.ds]
@@ -430,7 +452,7 @@ class Stride:
         jk = CORRECTED.index("knee_angle")
         jrange = np.zeros((self.n, dp[self.side].shape[-1]))
         active = q < KNEE_MIN
-        jrange[active, jk * (2 * ORDER + 1):(jk + 1) * (2 * ORDER + 1)] = -self.b[self.side][active]
+        jrange[active, jk * (2 * ORDER + 1):(jk + 1) * (2 * ORDER + 1)] = -self.b[self.side][jk][active]
         jrange *= W_RANGE / np.sqrt(self.n)
         return np.vstack([jm.reshape(-1, jm.shape[-1]) * aux["w_ds"],
                           (ddrift[:, :2] * W_AXES[None, :2, None]).reshape(-1, ddrift.shape[-1]) * aux["w_pos"],
@@ -445,6 +467,11 @@ def solve_stride(model, pattern: GaitPattern, side: str = "r", *, n: int = 600,
     st = Stride(model, pattern, side, n)
     x = np.zeros((len(CORRECTED), 2 * ORDER + 1))
     x = _levenberg_marquardt(st, x, iterations)
+    for _ in range(OUTER):  # the pendulum about the intended CoP minus the angular-momentum shift
+        r, aux = st.residual(x)
+        st.cop_shift = angular_momentum_cop_shift(model, st.u, aux["ev"].coords, aux["pelvis"], st.rp,
+                                                  aux["stride"], aux["period"])
+        x = _levenberg_marquardt(st, x, iterations)
     r, aux = st.residual(x)
     return StrideSolution(st.u, aux["ev"].coords, aux["pelvis"], st.rp, aux["stride"], aux["period"], side,
                           st.other, st.weight, float(aux["mismatch"]), aux["dyn_rms"])
