@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -15,3 +17,8 @@ def reference_dir() -> Path:
     if not (REFERENCE_DIR / "README.md").is_file():
         pytest.skip(f"shared reference data not found at {REFERENCE_DIR}")
     return REFERENCE_DIR
+
+
+def pytest_configure(config):
+    # solved strides for non-shipped subjects go to a throw-away cache, not the user's ~/.cache
+    os.environ.setdefault("HIPCONTACT_CACHE", tempfile.mkdtemp(prefix="hipcontact-test-cache-"))

@@ -1,0 +1,93 @@
+"""Solved strides kept on disk, because the gait solver takes 10-25 s and its result is deterministic.
+
+A solved stride depends only on the skeleton (the model's subject scale; muscles, wraps and implant sites play no
+part), the gait pattern and the solver's code. Its key hashes exactly those: the pattern name, the scale, the
+myo-sim version and the source text of :mod:`msk.motions`, :mod:`msk.model`, :mod:`msk.scaling` and
+:mod:`msk.kinematics`. Any change to that code gives a new key, so a stale file is never used: the stride is solved
+again (and cached).
+
+Where: the project ships the generic model's strides in ``assets/strides/`` (regenerate with
+``python scripts/write_stride_assets.py``; a test fails while they are out of date), and solutions for other
+subjects go to the user cache, ``$HIPCONTACT_CACHE`` or ``$XDG_CACHE_HOME/hipcontact`` (``~/.cache/hipcontact``).
+Files are ``.npz`` (numpy arrays only, loaded with ``allow_pickle=False``), written atomically.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import importlib.metadata
+import os
+from pathlib import Path
+
+import numpy as np
+
+from ..io.atomic import atomic_path
+from .gait_solver import StrideSolution
+
+__all__ = ["stride_key", "shipped_dir", "user_cache_dir", "save_stride", "load_stride", "cached_stride"]
+
+_PKG = Path(__file__).resolve().parents[1]
+_SOURCES = sorted((_PKG / "motions").glob("*.py")) + [_PKG / "model.py", _PKG / "scaling.py", _PKG / "kinematics.py"]
+
+
+def stride_key(model, pattern) -> str:
+    """Hex digest identifying the stride of ``pattern`` on ``model``'s skeleton with the current code."""
+    h = hashlib.sha256()
+    h.update(f"{pattern.name}|{model.scale!r}|myo-sim {importlib.metadata.version('myo-sim')}".encode())
+    for path in _SOURCES:
+        h.update(path.name.encode() + b"\0" + path.read_bytes())
+    return h.hexdigest()[:20]
+
+
+def shipped_dir() -> Path:
+    return _PKG.parent / "assets" / "strides"
+
+
+def user_cache_dir() -> Path:
+    root = os.environ.get("HIPCONTACT_CACHE")
+    if root:
+        return Path(root) / "strides"
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "hipcontact" / "strides"
+
+
+def _file_name(model, pattern) -> str:
+    return f"{pattern.name}-{stride_key(model, pattern)}.npz"
+
+
+def save_stride(path: Path, solution: StrideSolution) -> Path:
+    """Write ``solution`` as ``.npz`` (atomically)."""
+    arrays = {f.name: np.asarray(getattr(solution, f.name)) for f in dataclasses.fields(StrideSolution)}
+    with atomic_path(path) as tmp, open(tmp, "wb") as fh:
+        np.savez(fh, **arrays)
+    return Path(path)
+
+
+def load_stride(path: Path) -> StrideSolution:
+    """Read a stride written by :func:`save_stride`."""
+    with np.load(path, allow_pickle=False) as data:
+        values = {}
+        for f in dataclasses.fields(StrideSolution):
+            a = data[f.name]
+            values[f.name] = a.item() if a.ndim == 0 else a.copy()
+    for name in ("side", "other"):
+        values[name] = str(values[name])
+    for name in ("period", "mismatch", "dynamics_rms"):
+        values[name] = float(values[name])
+    return StrideSolution(**values)
+
+
+def cached_stride(model, pattern, solve) -> StrideSolution:
+    """The stride from the shipped assets or the user cache, else ``solve()`` (then saved to the user cache)."""
+    name = _file_name(model, pattern)
+    for folder in (shipped_dir(), user_cache_dir()):
+        path = folder / name
+        if path.is_file():
+            return load_stride(path)
+    solution = solve()
+    try:
+        save_stride(user_cache_dir() / name, solution)
+    except OSError:  # a read-only home: solving again next time is the only cost
+        pass
+    return solution
