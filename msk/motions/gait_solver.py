@@ -23,6 +23,17 @@ Residuals (regularised Levenberg-Marquardt, finite-difference contact-point Jaco
    clearance**: the swing foot's lowest sole point stays above the floor (:data:`CLEARANCE` in mid-swing);
    knee not hyperextended (:data:`KNEE_MIN`);
 4. **regularisation**: corrections stay small (curvature-weighted).
+
+Two details keep the swing leg and the foot from shaking the whole body (their accelerations reach the ground
+reactions through the dynamic CoP, ~1 cm of CoP per 0.1 mm of 7th-harmonic CoM motion):
+
+* the corrections of :data:`SWING_FILLED` joints act on the stance frames only and are carried through swing by
+  :func:`swing_fill` (a free Fourier series rings in swing, where nothing constrains it: +-25 rad/s^2 of hip
+  acceleration, +-80 N m of swing-leg hip moment);
+* the pendulum's centre of pressure is the design path minus the CoP shift of the whole-body angular momentum
+  (:func:`msk.motions.angmom.angular_momentum_cop_shift`, mostly the swing leg: MyoLeg has no arms), updated
+  :data:`OUTER` times; the foot turns flat over :data:`FLAT_RISE` of the cycle after heel strike (faster
+  turning moves the ankle by heel radius x pitch acceleration, ~10 m/s^2 at 8 %).
 """
 
 from __future__ import annotations
@@ -69,7 +80,7 @@ W_RANGE = 1.0  # [m/rad] knee flexion below KNEE_MIN
 KNEE_MIN = np.radians(2.0)  # [rad] MyoLeg's knee range starts at 0 (full extension)
 W_REG = 0.05  # [m/rad] size of the corrections (curvature-weighted); this much regularisation makes the
 #: problem well posed: the result no longer depends on tiny perturbations (e.g. MyoLeg's left/right asymmetry)
-OUTER = 2  # outer passes updating the angular-momentum CoP shift
+OUTER = 1  # outer passes updating the angular-momentum CoP shift
 SWING_FILLED = ("hip_flexion", "hip_adduction", "knee_angle")
 _FD = 1e-6  # [rad] finite-difference step of the contact-point Jacobian
 

@@ -254,3 +254,63 @@ def test_frame_count_only_resamples(model):
     np.testing.assert_array_equal(coarse.coordinates, fine.coordinates[::2])
     np.testing.assert_array_equal(coarse.pelvis_position, fine.pelvis_position[::2])
     np.testing.assert_allclose(coarse.time, fine.time[::2], rtol=0, atol=1e-12)
+
+
+# ------------------------------------------------------------------ physiology of the built-in slow walk
+# Bounds from normative gait data (Winter, *Biomechanics and Motor Control of Human Gait*, 2nd ed., ch. 5;
+# Perry & Burnfield ch. 19, 1.0-1.3 m/s): sagittal hip moment within about +-1.0 N m/kg (extensor after heel
+# strike, flexor in terminal stance), knee within about +-0.8 N m/kg, ankle plantarflexor peak 1.2-1.6 N m/kg,
+# hip abductor peak ~1 N m/kg; in-vivo hip contact force in walking 2.5-4 BW (Bergmann et al. 2016, OrthoLoad).
+# The limits below add the spread between subjects and the known excess of static optimisation (~+1 BW).
+
+@pytest.fixture(scope="module")
+def slow_walk(model):
+    from msk.inverse_dynamics import inverse_dynamics
+    from msk.pipeline import simulate
+
+    motion = _motion(model, "gait")
+    loads = inverse_dynamics(model, _states(model, motion), motion.ground_reactions)
+    return motion, loads, simulate(motion, model=model)
+
+
+def test_gait_joint_moments_within_normal_ranges(model, slow_walk):
+    """Studied leg: |hip flexion| <= 1.5, |hip adduction| <= 1.5, |knee| <= 1.0 N m/kg; reserves < 10 N m."""
+    motion, loads, result = slow_walk
+    tau = loads.coordinate_forces / model.mass
+    for name, limit in (("hip_flexion_r", 1.5), ("hip_adduction_r", 1.5), ("knee_angle_r", 1.0)):
+        peak = np.abs(tau[:, model.coordinate_index(name)]).max()
+        assert peak < limit, f"{name}: {peak:.2f} N m/kg"
+    assert np.abs(result.reserves).max() < 10.0
+
+
+@pytest.mark.xfail(strict=True, reason="not met yet: just after the other heel strike (~54 %) the dynamic CoP "
+                   "runs ~3 cm past the trailing toe (the leading foot's heel rocker jolts the pelvis)")
+def test_gait_centre_of_pressure_on_the_sole(model, slow_walk):
+    """Where a foot carries > 0.1 BW its centre of pressure lies on the sole (as for the planted motions)."""
+    from msk.motions.foot import sole_of
+
+    motion = slow_walk[0]
+    for g in motion.ground_reactions:
+        side = g.body[-1]
+        pos, rot = _calcn_poses(model, motion, side)
+        local = np.einsum("nji,nj->ni", rot, g.point - pos)[g.force[:, 2] > 0.1 * model.weight]
+        sole = sole_of(model, side)
+        assert local[:, 0].min() > sole.heel[0] - 0.03 and local[:, 0].max() < sole.toe[0] + 0.02
+        assert np.abs(local[:, 2] - sole.z).max() < 0.05
+
+
+@pytest.mark.xfail(strict=True, reason="not met yet: ~5.3 BW at terminal stance, where a normal hip flexor "
+                   "moment (~1 N m/kg) is carried by the iliopsoas")
+def test_gait_hip_contact_force_peak_physiological(model, slow_walk):
+    """Hip contact force peak 2.0-5.0 BW (in vivo 2.5-4 BW, static optimisation ~+1 BW)."""
+    peak_bw = slow_walk[2].hip.magnitude_bw.max() / 100.0
+    assert 2.0 < peak_bw < 5.0, f"hip {peak_bw:.2f} BW"
+
+
+@pytest.mark.xfail(strict=True, reason="not met yet: ~2.1 N m/kg at the second hump (dynamic CoP ~2 cm ahead "
+                   "of the design path)")
+def test_gait_ankle_moment_peak_physiological(model, slow_walk):
+    """Ankle plantarflexor peak below 2 N m/kg (normal 1.2-1.6 N m/kg)."""
+    loads = slow_walk[1]
+    ankle = np.abs(loads.coordinate_forces[:, model.coordinate_index("ankle_angle_r")]).max() / model.mass
+    assert ankle < 2.0, f"ankle {ankle:.2f} N m/kg"
