@@ -41,10 +41,12 @@ _SOLVED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 def stride_solution(model, pattern: GaitPattern) -> StrideSolution:
-    """The right-leading stride of ``pattern`` on ``model``, solved once per model and pattern."""
+    """The right-leading stride of ``pattern`` on ``model``, solved once per model and pattern (and kept on disk)."""
     per_model = _SOLVED.setdefault(model, {})
-    if pattern.name not in per_model:
-        per_model[pattern.name] = solve_stride(model, pattern, "r")
+    if pattern.name not in per_model:  # then the shipped / user-cached solution (msk.motions.stride_cache)
+        from .stride_cache import cached_stride
+
+        per_model[pattern.name] = cached_stride(model, pattern, lambda: solve_stride(model, pattern, "r"))
     return per_model[pattern.name]
 
 
