@@ -87,22 +87,30 @@ def split_wrench(force: np.ndarray, moment: np.ndarray, bodies: tuple[str, ...],
     return tuple(out)
 
 
+def _calcn_poses(model, motion: Motion, sides: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """World position (n, k, 3) [m] and rotation (n, k, 3, 3) of each foot's calcn body, frame by frame."""
+    m = model.model
+    d = mujoco.MjData(m)
+    states = states_from_motion(model, motion)
+    ids = [model.body_id(f"calcn_{s}") for s in sides]
+    pos = np.empty((motion.n_frames, len(sides), 3))
+    rot = np.empty((motion.n_frames, len(sides), 3, 3))
+    for k in range(motion.n_frames):
+        d.qpos[:] = states.qpos[k]
+        mujoco.mj_kinematics(m, d)
+        pos[k] = d.xpos[ids]
+        rot[k] = d.xmat[ids].reshape(-1, 3, 3)
+    return pos, rot
+
+
 def sole_contacts(model, motion: Motion, sides: tuple[str, ...]) -> np.ndarray:
     """[m] (n, k, 3) world position of each foot's sole contact point (lowest point of its rocker sole)."""
     from .foot import sole_of
 
-    m = model.model
-    d = mujoco.MjData(m)
-    states = states_from_motion(model, motion)
-    soles = [sole_of(model, s) for s in sides]
-    ids = [model.body_id(f"calcn_{s}") for s in sides]
-    out = np.empty((motion.n_frames, len(sides), 3))
-    for k in range(motion.n_frames):
-        d.qpos[:] = states.qpos[k]
-        mujoco.mj_kinematics(m, d)
-        for i, (sole, b) in enumerate(zip(soles, ids)):
-            r = d.xmat[b].reshape(1, 3, 3)
-            out[k, i] = d.xpos[b] + r[0] @ sole.contact(r)[0]
+    pos, rot = _calcn_poses(model, motion, sides)
+    out = np.empty_like(pos)
+    for i, sole in enumerate(sole_of(model, s) for s in sides):
+        out[:, i] = pos[:, i] + np.einsum("nij,nj->ni", rot[:, i], sole.contact(rot[:, i]))
     return out
 
 
@@ -110,19 +118,13 @@ def sole_points(model, motion: Motion, sides: tuple[str, ...], fraction) -> np.n
     """[m] (n, k, 3) world points on each foot's sole line, ``fraction`` (scalar or (n, k)) from heel to toe."""
     from .foot import sole_of
 
-    m = model.model
-    d = mujoco.MjData(m)
-    states = states_from_motion(model, motion)
+    pos, rot = _calcn_poses(model, motion, sides)
     frac = np.broadcast_to(np.asarray(fraction, dtype=float), (motion.n_frames, len(sides)))
-    soles = [sole_of(model, s) for s in sides]
-    ids = [model.body_id(f"calcn_{s}") for s in sides]
-    out = np.empty((motion.n_frames, len(sides), 3))
-    for k in range(motion.n_frames):
-        d.qpos[:] = states.qpos[k]
-        mujoco.mj_kinematics(m, d)
-        for i, (sole, b) in enumerate(zip(soles, ids)):
-            local = np.array([sole.heel[0] + frac[k, i] * (sole.toe[0] - sole.heel[0]), sole.heel[1], sole.z])
-            out[k, i] = d.xpos[b] + d.xmat[b].reshape(3, 3) @ local
+    out = np.empty_like(pos)
+    for i, sole in enumerate(sole_of(model, s) for s in sides):
+        local = np.column_stack([sole.heel[0] + frac[:, i] * (sole.toe[0] - sole.heel[0]),
+                                 np.full(motion.n_frames, sole.heel[1]), np.full(motion.n_frames, sole.z)])
+        out[:, i] = pos[:, i] + np.einsum("nij,nj->ni", rot[:, i], local)
     return out
 
 
