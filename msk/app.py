@@ -220,8 +220,7 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     write_csv(out / "hip_contact.csv", time, names, values)
     hip = result.hip
     plot_hip_force(out / "hip_contact.png", cycle, 100.0 * hip.force_bergmann / result.body_weight,
-                   frame_label="femur, Bergmann/OrthoLoad", title=f"Hip contact force on the femoral head "
-                   f"({motion.name}, {args.side})")
+                   frame_label="Bergmann/OrthoLoad", title=f"Hip contact force, {motion.name}, {args.side}")
 
     series, contact = None, None
     if args.liner and args.hip == "tha":
