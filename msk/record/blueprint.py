@@ -42,7 +42,12 @@ def replay_blueprint() -> rrb.Blueprint:
             rrb.Vertical(
                 rrb.Spatial3DView(name="Hip replay", origin=f"/{ENTITY_WORLD}"),
                 # the bearing sits inside the femoral-head mesh in the whole-body view: show it on its own too
-                rrb.Spatial3DView(name="Bearing pressure", origin=f"/{ENTITY_CONTACT}"),
+                rrb.Spatial3DView(
+                    name="Bearing pressure", origin=f"/{ENTITY_CONTACT}", line_grid=False,
+                    # bearing frame: origin at the sphere centre, +z toward the dome; look into the cup's opening
+                    eye_controls=rrb.EyeControls3D(position=(0.0, -0.045, -0.035), look_target=(0.0, 0.0, 0.004),
+                                                   eye_up=(1.0, 0.0, 0.0)),
+                ),
                 row_shares=[3, 2],
             ),
             rrb.Vertical(plots, rrb.TextDocumentView(name="Summary", origin=f"/{ENTITY_SUMMARY}"), row_shares=[3, 1]),
