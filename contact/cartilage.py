@@ -24,7 +24,6 @@ surface. Frame: the hip frame of :mod:`contact.natural_hip`.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
-from pathlib import Path
 
 import numpy as np
 
@@ -38,6 +37,7 @@ from .laws import (
     TangentStiffeningLaw,
     literal_cartilage_law,
 )
+from .mesh import read_surface
 from .natural_hip import NaturalHip, pelvis_to_hip_matrix
 from .series import ContactSeries, stack_frames
 from .series_law import layered_law
@@ -362,15 +362,7 @@ def build_cartilage_from_meshes(acetabular, femoral, *, acetabular_thickness_m=N
 
 
 def _read_mesh(path, scale, hip_from_file, centre, name):
-    import trimesh
-
-    p = Path(path)
-    if not p.is_file():
-        raise MeshError(f"{name}: no such file {p}")
-    try:
-        mesh = trimesh.load(p, force="mesh", process=True)
-    except Exception as exc:  # trimesh raises many types for unreadable files
-        raise MeshError(f"{name}: cannot read {p} as STL/PLY/OBJ: {exc}") from exc
+    mesh, _ = read_surface(path, name)
     v = np.asarray(mesh.vertices, dtype=float) * scale
     if hip_from_file is not None:
         T = np.asarray(hip_from_file, dtype=float)

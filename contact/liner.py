@@ -13,10 +13,8 @@ set it explicitly when reproducing a study (0 is allowed: the cosine-law oracle)
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
-import trimesh
 
 from .errors import GeometryError, LoadError, MeshError
 from .laws import LinearLaw, SpringLaw
@@ -26,6 +24,7 @@ from .mesh import (
     fit_sphere,
     hemisphere_mesh,
     project_to_sphere,
+    read_surface,
     rim_faces,
     thickness_by_ray,
 )
@@ -149,29 +148,6 @@ def build_liner(geometry: LinerGeometry | None = None) -> Liner:
     return Liner(bed, g.head_radius, vertices, faces, np.ones(len(faces), bool), g, "parametric")
 
 
-def _load(mesh_or_path, scale: float, what: str) -> tuple[trimesh.Trimesh, str]:
-    if not (np.isfinite(scale) and scale > 0):
-        raise MeshError(f"units_to_m must be finite and > 0 (1e-3 for a file in mm), got {scale!r}")
-    if isinstance(mesh_or_path, trimesh.Trimesh):
-        m, src = mesh_or_path.copy(), "<trimesh>"
-    else:
-        path = Path(mesh_or_path)
-        if not path.is_file():
-            raise MeshError(f"{what} file not found: {path}")
-        try:
-            m = trimesh.load(path, force="mesh", process=True)
-        except Exception as exc:  # trimesh raises many types for unreadable files
-            raise MeshError(f"{path}: cannot read {what} as STL/PLY/OBJ ({exc})") from exc
-        src = str(path)
-    if not isinstance(m, trimesh.Trimesh) or len(m.faces) == 0:
-        raise MeshError(f"{src}: {what} has no triangles")
-    bad = ~np.isfinite(np.asarray(m.vertices, dtype=float)).all(axis=1)
-    if bad.any():
-        raise MeshError(f"{src}: {what} vertex {int(np.argmax(bad))} is not finite ({int(bad.sum())} NaN/inf vertices)")
-    m.apply_scale(scale)
-    return m, src
-
-
 def import_liner(
     bearing_surface,
     *,
@@ -196,7 +172,7 @@ def import_liner(
         raise GeometryError(f"head_diameter_mm must be finite and > 0, got {head_diameter_mm!r}")
     if thickness_mm is not None and not (np.isfinite(thickness_mm) and thickness_mm > 0):
         raise GeometryError(f"thickness_mm must be finite and > 0, got {thickness_mm!r}")
-    m, src = _load(bearing_surface, units_to_m, "bearing surface")
+    m, src = read_surface(bearing_surface, "bearing surface", scale=units_to_m)
     v, f = np.asarray(m.vertices, float), np.asarray(m.faces, np.int64)
     if not m.is_winding_consistent:
         raise MeshError(f"{src}: inconsistent triangle winding (some faces are flipped relative to neighbours)")
@@ -225,7 +201,7 @@ def import_liner(
     fb = f[bearing]
     points, normals = project_to_sphere(v[fb].mean(axis=1), centre, rc)
     if back_surface is not None:
-        back, _ = _load(back_surface, units_to_m, "back surface")
+        back, _ = read_surface(back_surface, "back surface", scale=units_to_m)
         thickness = thickness_by_ray(points, -normals, np.asarray(back.vertices), np.asarray(back.faces), centre)
     elif thickness_mm is not None:
         thickness = np.full(len(fb), float(thickness_mm) * 1e-3)

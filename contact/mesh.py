@@ -7,12 +7,15 @@ toward the head centre.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import trimesh
 
 from .errors import MeshError
 
 __all__ = [
+    "read_surface",
     "face_areas",
     "face_normals",
     "hemisphere_mesh",
@@ -180,3 +183,31 @@ def thickness_by_ray(
             "the back surface must cover the whole bearing surface"
         )
     return dist
+
+
+def read_surface(mesh_or_path, what: str, *, scale: float = 1.0) -> tuple[trimesh.Trimesh, str]:
+    """A triangle surface from an STL/PLY/OBJ file (anything trimesh reads) or a Trimesh (copied), scaled to m.
+
+    Returns (mesh, source label). Raises MeshError naming ``what`` and the file for: a missing file ("no such
+    file" / "file not found"), an unreadable one, no triangles, or non-finite vertices; scale must be finite and > 0.
+    """
+    if not (np.isfinite(scale) and scale > 0):
+        raise MeshError(f"units_to_m must be finite and > 0 (1e-3 for a file in mm), got {scale!r}")
+    if isinstance(mesh_or_path, trimesh.Trimesh):
+        m, src = mesh_or_path.copy(), "<trimesh>"
+    else:
+        path = Path(mesh_or_path)
+        if not path.is_file():
+            raise MeshError(f"{what}: file not found, no such file {path}")
+        try:
+            m = trimesh.load(path, force="mesh", process=True)
+        except Exception as exc:  # trimesh raises many types for unreadable files
+            raise MeshError(f"{path}: cannot read {what} as STL/PLY/OBJ ({exc})") from exc
+        src = str(path)
+    if not isinstance(m, trimesh.Trimesh) or len(m.faces) == 0:
+        raise MeshError(f"{src}: {what} has no triangles")
+    bad = ~np.isfinite(np.asarray(m.vertices, dtype=float)).all(axis=1)
+    if bad.any():
+        raise MeshError(f"{src}: {what} vertex {int(np.argmax(bad))} is not finite ({int(bad.sum())} NaN/inf vertices)")
+    m.apply_scale(scale)
+    return m, src
