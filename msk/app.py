@@ -210,7 +210,7 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     criterion = args.criterion.replace("-", "_")
     result = simulate(motion, model=model, side=args.side, criterion=criterion, progress=progress)
     progress.close()
-    summary = msk_summary(result, 0.0)
+    summary = msk_summary(result)
     summary["source"] = motion.source or motion.name
     time = result.time
     cycle = result.cycle_percent if result.cycle_percent is not None else cycle_percent(time)
@@ -236,7 +236,10 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
         summary.update(liner_summary(series, time, time_module.perf_counter() - t0))
         summary["liner"] = liner_dict(geometry, args)
         write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
-        contact = ("liner", liner)
+        from contact.placement import pelvis_from_liner
+
+        contact = _ReplaySurface(liner.vertices, liner.faces, liner.bearing,
+                                 pelvis_from_liner(args.cup_inclination_deg, args.cup_anteversion_deg, args.side))
     elif args.liner and args.hip == "natural":
         series, contact = _natural_hip(args, model, result, summary, out, time)
 
@@ -318,30 +321,35 @@ def _natural_hip(args, model, result, summary, out, time):
                  title="Cartilage contact (natural hip)", area_label="contact area [% of acetabular cartilage]")
     hs_names, hs_values = analytic.table()
     write_csv(out / "hipstress.csv", time, hs_names, hs_values)
-    return series, ("cartilage", _CartilageSurface.of(cartilage, args.side))
+    return series, _ReplaySurface.of_cartilage(cartilage, args.side)
 
 
 @dataclass(frozen=True)
-class _CartilageSurface:
-    """The acetabular cartilage mesh placed in the pelvis frame for the replay (a left hip is un-mirrored)."""
+class _ReplaySurface:
+    """The bearing mesh shown in the replay: vertices [m] in the bearing frame, faces, the mask of faces carrying
+    springs (None: all), and the bearing frame's orientation in the pelvis (``pelvis_from_bearing``)."""
 
     vertices: np.ndarray
     faces: np.ndarray
+    bearing: np.ndarray | None
     pelvis_from_bearing: np.ndarray
-    bearing: None = None
 
     @classmethod
-    def of(cls, cartilage, side: str):
+    def of_cartilage(cls, cartilage, side: str):
+        """Acetabular cartilage; the hip frame has pelvis axes, a left hip mirrored in z (un-mirrored here)."""
         v = np.asarray(cartilage.vertices, dtype=float)
         f = np.asarray(cartilage.faces)
         if side == "l":  # hip frame z = -pelvis z: mirror back and keep the winding outward-consistent
             v = v * np.array([1.0, 1.0, -1.0])
             f = f[:, ::-1]
-        return cls(v, f, np.eye(3))
+        return cls(v, f, None, np.eye(3))
 
 
 def write_replay(path, model, result, series, contact, summary, *, spawn=False, connect=None):
-    """Record the replay (bones, muscles, hip force arrow, coloured bearing surface, plots, summary panel)."""
+    """Record the replay (bones, muscles, hip force arrow, coloured bearing surface, plots, summary panel).
+
+    contact: the :class:`_ReplaySurface` the contact series was solved on (or None).
+    """
     from .record import contact_inputs, hip_force_inputs, record_replay, reserve_scalars, world_from_contact_on_pelvis
     from .record.mujoco_scene import extract_scene
 
@@ -356,17 +364,11 @@ def write_replay(path, model, result, series, contact, summary, *, spawn=False, 
     }
     names = {"hip_force_bw/bergmann": ("Fx lateral", "Fy anterior", "Fz superior")}
     if series is not None and contact is not None:
-        kind, surface = contact
-        ci = contact_inputs(series, surface.vertices, surface.faces, getattr(surface, "bearing", None))
+        ci = contact_inputs(series, contact.vertices, contact.faces, contact.bearing)
         scalars.update(ci.pop("scalars"))
         kw.update(ci)
-        rot = getattr(surface, "pelvis_from_bearing", None)
-        if rot is None:
-            from contact.placement import pelvis_from_liner
-
-            rot = pelvis_from_liner(summary.get("liner", {}).get("cup_inclination_deg", 40.0),
-                                    summary.get("liner", {}).get("cup_anteversion_deg", 15.0), result.side)
-        kw["world_from_contact"] = world_from_contact_on_pelvis(bodies, rot, centre_body=f"femur_{result.side}")
+        kw["world_from_contact"] = world_from_contact_on_pelvis(bodies, contact.pelvis_from_bearing,
+                                                                centre_body=f"femur_{result.side}")
     def show(v):
         return f"{v:.4g}" if isinstance(v, float) else str(v)
 

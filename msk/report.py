@@ -119,7 +119,7 @@ def hip_table(result) -> tuple[list[str], np.ndarray]:
     return list(cols), np.column_stack(list(cols.values()))
 
 
-def msk_summary(result, wall_seconds: float) -> dict:
+def msk_summary(result) -> dict:
     """The musculoskeletal keys of summary.json (%BW, s, N, N m)."""
     hip, knee = result.hip, result.knee
     hip_bw = hip.magnitude_bw
@@ -144,7 +144,6 @@ def msk_summary(result, wall_seconds: float) -> dict:
         "so_failed_frames": [int(i) for i in result.failed_frames],
         "so_seconds_per_frame": float(result.timings.static_optimization / max(n, 1)),
         "msk_seconds": float(result.timings.total),
-        "wall_seconds": float(wall_seconds),
     }
 
 
