@@ -193,9 +193,9 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     viewer_error = None
     out = prepare_output_dir(args.out, overwrite=args.overwrite)
     if args.connect:  # fail before the run, not after it
-        from .record.rerun_log import _check_viewer_reachable, _grpc_url
+        from .record.rerun_log import check_viewer
 
-        _check_viewer_reachable(_grpc_url(args.connect))
+        check_viewer(args.connect)
     scale = None
     if args.mass is not None:
         from .scaling import SubjectScale

@@ -62,6 +62,7 @@ from .scene import BodyPoses, MusclePaths
 
 __all__ = [
     "record_replay",
+    "check_viewer",
     "ENTITY_WORLD",
     "ENTITY_BODIES",
     "ENTITY_MUSCLES",
@@ -89,11 +90,13 @@ def _grpc_url(address: str) -> str:
     return f"rerun+http://{address}/proxy"
 
 
-def _check_viewer_reachable(url: str, timeout_s: float = 3.0) -> None:
-    """Raise MskError unless something accepts TCP connections at the URL's host and port.
+def check_viewer(address: str, timeout_s: float = 3.0) -> str:
+    """Raise MskError unless something accepts TCP connections at the address's host and port.
 
     rerun's gRPC sink never reports an unreachable viewer: it retries, and a flush waits for it forever.
+    address: ``HOST:PORT`` or a rerun URL; returns the rerun URL.
     """
+    url = _grpc_url(address)
     parsed = urllib.parse.urlsplit(url)
     host, port = parsed.hostname, parsed.port
     if host is None or port is None:
@@ -103,6 +106,7 @@ def _check_viewer_reachable(url: str, timeout_s: float = 3.0) -> None:
     except OSError as exc:
         raise MskError(f"no rerun viewer is listening at {host}:{port} ({exc}); start one with `rerun` "
                        "or drop --connect") from None
+    return url
 
 
 def record_replay(
@@ -232,8 +236,7 @@ def record_replay(
         rr.spawn(connect=False)
         viewers.append(rr.GrpcSink())
     if connect is not None:
-        url = _grpc_url(connect)
-        _check_viewer_reachable(url)
+        url = check_viewer(connect)
         viewers.append(rr.GrpcSink(url))
     if viewers:  # a second pass, so a viewer that cannot be reached never costs the saved file
         try:
