@@ -55,3 +55,60 @@ def angular_momentum_cop_shift(model, u: np.ndarray, coords: np.ndarray, pelvis_
     fz = float(np.sum(m.body_mass)) * (-m.opt.gravity[2] + az)
     delta = np.stack([-hd[:, 1], hd[:, 0]], axis=1) / fz[:, None]
     return delta[n - 1:2 * n - 1]
+
+
+def _ddt(x: np.ndarray, dt: float) -> np.ndarray:
+    """Periodic central difference along axis 0."""
+    return (np.roll(x, -1, axis=0) - np.roll(x, 1, axis=0)) / (2.0 * dt)
+
+
+def _vee(m: np.ndarray) -> np.ndarray:
+    return 0.5 * np.stack([m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]], -1)
+
+
+class StrideMomentum:
+    """Whole-body angular momentum about the centre of mass of a periodic stride on a uniform phase grid.
+
+    ``H = sum_b m_b r_b x v_b + W_b I_b W_b^T w_b`` with ``r_b`` the body's centre of mass relative to the
+    whole-body one (world axes), from the pelvis-frame inertial poses of
+    :func:`msk.motions.fk.inertial_poses_in_pelvis` and the pelvis rotation: the pelvis translation drops out.
+    Time derivatives are periodic central differences (spacing dt). :meth:`linear` gives the first-order change of
+    ``dH/dt`` for pelvis-frame body displacements and small rotations (the Gauss-Newton Jacobian of the solver).
+    """
+
+    def __init__(self, model, world_from_pelvis: np.ndarray) -> None:
+        m = model.model
+        self.mass = np.array(m.body_mass)
+        self.inertia = np.array(m.body_inertia)
+        self.rp = world_from_pelvis
+
+    def evaluate(self, rot: np.ndarray, pos: np.ndarray, dt: float) -> dict:
+        mass = self.mass
+        pc = np.einsum("b,nbi->ni", mass, pos) / mass.sum()
+        r = np.einsum("nij,nbj->nbi", self.rp, pos - pc[:, None])
+        v = _ddt(r, dt)
+        w = self.rp[:, None] @ rot
+        omega = _vee(_ddt(w, dt) @ np.swapaxes(w, -1, -2))
+        iw = np.einsum("nbij,bj,nbkj,nbk->nbi", w, self.inertia, w, omega)  # W I W^T omega
+        h = np.einsum("b,nbi->ni", mass, np.cross(r, v)) + iw.sum(axis=1)
+        return dict(h=h, hdot=_ddt(h, dt), r=r, v=v, w=w, omega=omega, iw=iw, dt=dt)
+
+    def linear(self, state: dict, dpos: np.ndarray, dtheta: np.ndarray, bodies: np.ndarray) -> np.ndarray:
+        """d(dH/dt) (n, 3, p) for pelvis-frame displacements ``dpos`` (n, k, 3, p) of the centres of mass of
+        ``bodies`` (k indices) and small rotations ``dtheta`` (n, k, 3, p) (pelvis axes) of their frames; every
+        other body is held fixed relative to the pelvis."""
+        mass, dt = self.mass, state["dt"]
+        mk = mass[bodies]
+        dpc = np.einsum("k,nkip->nip", mk, dpos) / mass.sum()
+        # displacement of every body relative to the moving whole-body CoM (world axes)
+        dr_all = -np.einsum("nij,njp->nip", self.rp, dpc)[:, None].repeat(mass.size, axis=1)
+        dr_all[:, bodies] += np.einsum("nij,nkjp->nkip", self.rp, dpos)
+        dv_all = _ddt(dr_all, dt)
+        r, v = state["r"][..., None], state["v"][..., None]
+        dh = np.einsum("b,nbip->nip", mass, np.cross(dr_all, v, axis=2) + np.cross(r, dv_all, axis=2))
+        a = np.einsum("nij,nkjp->nkip", self.rp, dtheta)  # small world rotations
+        w = state["w"][:, bodies]
+        iw_full = np.einsum("nkij,kj,nklj->nkil", w, self.inertia[bodies], w)
+        dh += np.einsum("nkip->nip", np.cross(a, state["iw"][:, bodies, :, None], axis=2)
+                        + np.einsum("nkij,nkjp->nkip", iw_full, _ddt(a, dt)))
+        return _ddt(dh, dt)

@@ -7,7 +7,7 @@ import numpy as np
 
 from ..kinematics import pelvis_offset
 
-__all__ = ["poses_in_pelvis", "euler_pelvis", "full_coordinates"]
+__all__ = ["poses_in_pelvis", "inertial_poses_in_pelvis", "euler_pelvis", "full_coordinates"]
 
 
 def full_coordinates(model, named: dict[str, np.ndarray], n: int) -> np.ndarray:
@@ -45,6 +45,27 @@ def poses_in_pelvis(model, coords: np.ndarray, bodies: tuple[str, ...], *, with_
             mujoco.mj_comPos(m, d)
             com[k] = d.subtree_com[0]
     return (rot, pos, com) if with_com else (rot, pos)
+
+
+def inertial_poses_in_pelvis(model, coords: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Every body's inertial frame in the pelvis frame for coords (n, 14): rotations (n, nbody, 3, 3) and centres
+    of mass [m] (n, nbody, 3) (row 0 is the world body: zero mass)."""
+    m = model.model
+    d = mujoco.MjData(m)
+    fb_from_pelvis, pelvis_in_fb = pelvis_offset(model)
+    world_from_fb = fb_from_pelvis.T
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, world_from_fb.ravel())
+    root = np.concatenate([-world_from_fb @ pelvis_in_fb, quat])
+    qpos = model.full_qpos(np.tile(root, (coords.shape[0], 1)), coords)
+    rot = np.empty((coords.shape[0], m.nbody, 3, 3))
+    pos = np.empty((coords.shape[0], m.nbody, 3))
+    for k in range(coords.shape[0]):
+        d.qpos[:] = qpos[k]
+        mujoco.mj_kinematics(m, d)
+        rot[k] = d.ximat.reshape(-1, 3, 3)
+        pos[k] = d.xipos
+    return rot, pos
 
 
 def euler_pelvis(tilt, list_, rotation) -> np.ndarray:

@@ -22,7 +22,10 @@ Residuals (regularised Levenberg-Marquardt, finite-difference contact-point Jaco
 3. **stride length** near the pattern's (the period is stride / speed, so this sets the cadence); **swing
    clearance**: the swing foot's lowest sole point stays above the floor (:data:`CLEARANCE` in mid-swing);
    knee not hyperextended (:data:`KNEE_MIN`);
-4. **regularisation**: corrections stay small (curvature-weighted).
+4. **angular momentum**: the whole-body angular momentum about the CoM changes slowly (:data:`W_H`, the rate
+   ``dH/dt`` of :class:`msk.motions.angmom.StrideMomentum` as the CoP shift it causes); its Jacobian comes from
+   joint-level finite differences of every body's inertial pose (:meth:`Stride.h_jacobian`);
+5. **regularisation**: corrections stay small (curvature-weighted).
 
 Two details keep the swing leg and the foot from shaking the whole body (their accelerations reach the ground
 reactions through the dynamic CoP, ~1 cm of CoP per 0.1 mm of 7th-harmonic CoM motion):
@@ -43,9 +46,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..motion import WORLD_FROM_OPENSIM
-from .angmom import angular_momentum_cop_shift
+from .angmom import StrideMomentum, angular_momentum_cop_shift
 from .curves import smoothstep
-from .fk import euler_pelvis, full_coordinates, poses_in_pelvis
+from .fk import euler_pelvis, full_coordinates, inertial_poses_in_pelvis, poses_in_pelvis
 from .foot import roll, sole_of
 from .gait_curves import LEG_CURVES, REFERENCE_LEG_LENGTH, GaitPattern
 
@@ -82,6 +85,12 @@ W_REG = 0.05  # [m/rad] size of the corrections (curvature-weighted); this much 
 #: problem well posed: the result no longer depends on tiny perturbations (e.g. MyoLeg's left/right asymmetry)
 OUTER = 1  # outer passes updating the angular-momentum CoP shift
 SWING_FILLED = ("hip_flexion", "hip_adduction", "knee_angle")
+#: [1] rate of change of the whole-body angular momentum about the CoM, as the CoP shift it causes, dH/dt / (m g)
+#: [m]: MyoLeg has no arms, and without this the legs alone swing H through twice the range the same model shows
+#: on the shared real trial (the swing leg's terminal-swing brake then tips the stance leg's ground force
+#: backwards in late stance: a hip flexor moment ~1 N m/kg and ~5.3 BW of hip force); 0.5 gives a range like
+#: the trial's and keeps the joint angles' correlation with it (see tests/msk/test_motions.py)
+W_H = 0.5
 _FD = 1e-6  # [rad] finite-difference step of the contact-point Jacobian
 
 
@@ -215,6 +224,8 @@ class Stride:
         self.d2 = _second_difference(n)
         #: [m] (n, 2) CoP shift of the whole-body angular momentum (held per outer pass, see solve_stride)
         self.cop_shift = np.zeros((n, 2))
+        self.momentum = StrideMomentum(model, self.rp)
+        self.mg = float(np.sum(model.model.body_mass)) * GRAVITY
 
     def _yaw_signs(self, model) -> dict[str, float]:
         """Sign of d(foot yaw)/d(hip rotation) for each leg at the neutral pose (the left axis is mirrored)."""
@@ -354,10 +365,12 @@ class Stride:
                             [W_STRIDE * (length - self.stride_target)], self.range_residual(ev.coords),
                             self.clearance_residual(ev, pelvis),
                             self.reg * x.ravel()])
+        hstate = self.momentum.evaluate(*inertial_poses_in_pelvis(self.model, ev.coords), dt)
+        r = np.concatenate([r, self.h_weight * hstate["hdot"][:, :2].ravel() / self.mg])
         dyn = np.column_stack([pendulum, vertical])
         aux = dict(ev=ev, dt=dt, omega2=omega2, w_ds=w_ds, w_dyn=w_dyn, w_pos=w_pos, period=period, stride=stride,
                    pelvis=pelvis, mismatch=max(np.abs(_offset_free(e1)).max(), np.abs(_offset_free(e2)).max()),
-                   dyn_rms=float(np.sqrt(np.mean(dyn**2))))
+                   dyn_rms=float(np.sqrt(np.mean(dyn**2))), hstate=hstate)
         return r, aux
 
     def vertical_target(self) -> np.ndarray:
@@ -388,6 +401,44 @@ class Stride:
         """Soft joint-range limits (hinge, [rad] * W_RANGE): knee flexion >= KNEE_MIN on the studied leg."""
         q = coords[:, self.model.coordinate_index(f"knee_angle_{self.side}")]
         return W_RANGE * np.maximum(0.0, KNEE_MIN - q) / np.sqrt(self.n)
+
+    @property
+    def h_weight(self) -> float:
+        return W_H / np.sqrt(self.n)
+
+    def h_jacobian(self, aux) -> np.ndarray:
+        """(2 n, x.size) Jacobian of the angular-momentum block: joint-level finite differences of every body's
+        inertial pose, chained through the flat-foot ankle fix and the correction basis."""
+        coords = aux["ev"].coords
+        nj = len(CORRECTED)
+        probed = CORRECTED if "ankle_angle" in CORRECTED else CORRECTED + ("ankle_angle",)
+        npr, ja = len(probed), probed.index("ankle_angle")
+        rot0, pos0 = inertial_poses_in_pelvis(self.model, coords)
+        bodies = np.arange(1, pos0.shape[1])
+        total = np.zeros((self.n, 3, nj * (2 * ORDER + 1)))
+        for s, body in zip((self.side, self.other), self.bodies):
+            dpos = np.zeros((self.n, bodies.size, 3, npr))
+            dth = np.zeros((self.n, bodies.size, 3, npr))
+            dpsi = np.zeros((self.n, npr))
+            psi0 = foot_pitch(self.rp @ poses_in_pelvis(self.model, coords, (body,))[0][:, 0])
+            for j, name in enumerate(probed):
+                pert = coords.copy()
+                pert[:, self.model.coordinate_index(f"{name}_{s}")] += _FD
+                rot1, pos1 = inertial_poses_in_pelvis(self.model, pert)
+                dpos[..., j] = (pos1 - pos0)[:, bodies] / _FD
+                dr = np.einsum("nbij,nbkj->nbik", rot1, rot0)[:, bodies]
+                dth[..., j] = 0.5 * np.stack([dr[..., 2, 1] - dr[..., 1, 2], dr[..., 0, 2] - dr[..., 2, 0],
+                                              dr[..., 1, 0] - dr[..., 0, 1]], -1) / _FD
+                dpsi[:, j] = (foot_pitch(self.rp @ poses_in_pelvis(self.model, pert, (body,))[0][:, 0]) - psi0) / _FD
+            chain = np.zeros((self.n, npr, nj))
+            chain[:, np.arange(nj), np.arange(nj)] = 1.0
+            chain[:, ja, :] -= (self.flat[s] / dpsi[:, ja])[:, None] * dpsi[:, :nj]
+            basis = np.moveaxis(self.b[s], 0, 1)  # (n, joint, coefficient)
+            full = np.einsum("npj,njc->npjc", chain, basis).reshape(self.n, npr, -1)
+            dp = np.einsum("nkip,npc->nkic", dpos, full)
+            dt_ = np.einsum("nkip,npc->nkic", dth, full)
+            total += self.momentum.linear(aux["hstate"], dp, dt_, bodies)
+        return total[:, :2].reshape(2 * self.n, -1) * self.h_weight / self.mg
 
     @property
     def reg(self) -> np.ndarray:
@@ -469,7 +520,7 @@ class Stride:
                           (ddrift[:, :2] * W_AXES[None, :2, None]).reshape(-1, ddrift.shape[-1]) * aux["w_pos"],
                           (dpend * W_AXES[None, :2, None]).reshape(-1, ddrift.shape[-1]) * aux["w_dyn"],
                           dacc[:, 2] * aux["w_dyn"],
-                          W_STRIDE * dlength[None], jrange, jclear, np.diag(self.reg)])
+                          W_STRIDE * dlength[None], jrange, jclear, np.diag(self.reg), self.h_jacobian(aux)])
 
 
 def solve_stride(model, pattern: GaitPattern, side: str = "r", *, n: int = 600,

@@ -10,14 +10,22 @@ converted to a force and a moment about the world origin.
 
 Split between the feet
 ----------------------
-Each loaded foot ``i`` gets ``F_i = w_i F`` (weights sum to one; smooth in double support). Parallel forces
-produce the required horizontal moment exactly when the load-weighted mean of their points of application is
-the *dynamic centre of pressure* ``p*``: the floor point about which the required moment is vertical. Each
-foot's centre of pressure is a reference point ``c_i`` on its sole (the generator's heel -> toe path for
-walking, the mid-sole for planted feet) moved by the common shift ``p* - sum_j w_j c_j``; in single support
-that is ``p*`` itself, so the CoP there is not a choice but a consequence of the motion. The vertical
-remainder is a free torque shared by the same weights. The wrench then matches the dynamics to round-off, and
-no foot gets a horizontal free torque (a foot cannot apply one).
+Each loaded foot ``i`` carries the vertical share ``w_i F_z`` (weights sum to one; smooth in double support).
+Its centre of pressure ``p_i`` is a reference point ``c_i`` on its sole (the generator's heel -> toe path for
+walking, the mid-sole for planted feet) moved by the common shift ``p* - sum_j w_j c_j``, so that the
+load-weighted mean of the ``p_i`` is the *dynamic centre of pressure* ``p*``: the floor point about which the
+required moment is vertical. In single support ``p_i = p*``: the CoP there is not a choice but a consequence of
+the motion.
+
+Each foot's force points from its centre of pressure at a common *pivot* ``Q``: the point of the total force's
+line of action (through ``p*``) at the height of the whole-body centre of mass, ``F_i = w_i F_z (Q - p_i) /
+Q_z``. The forces then sum to ``F`` (``sum w_i p_i = p*``) and, all passing through ``Q``, to the required
+moment; the vertical remainder is a free torque shared by the same weights. The wrench matches the dynamics to
+round-off, and no foot gets a horizontal free torque (a foot cannot apply one). This is the virtual-pivot
+picture of walking (each leg pushes along the line from its foot to a point at or above the centre of mass;
+Maus et al. 2010, J Exp Biol 213:2734): in double support the trailing foot pushes forward while the leading
+foot brakes, as force plates show (~0.15-0.2 BW each at 1-1.3 m/s), where splitting the total force in
+proportion (parallel forces) would leave both feet with the small net shear of the whole body.
 """
 
 from __future__ import annotations
@@ -29,7 +37,7 @@ from ..kinematics import states_from_motion
 from ..motion import GroundReaction, Motion
 
 __all__ = ["required_wrench", "split_wrench", "with_ground_reactions", "sole_contacts", "sole_points",
-           "dynamic_cop"]
+           "dynamic_cop", "com_height"]
 
 
 def required_wrench(model, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
@@ -67,15 +75,22 @@ def dynamic_cop(force: np.ndarray, moment: np.ndarray, floor_z: float = 0.0) -> 
 
 
 def split_wrench(force: np.ndarray, moment: np.ndarray, bodies: tuple[str, ...], weights: np.ndarray,
-                 contacts: np.ndarray) -> tuple[GroundReaction, ...]:
+                 contacts: np.ndarray, pivot_height: np.ndarray | float | None = None) -> tuple[GroundReaction, ...]:
     """Ground reactions on ``bodies`` (see module docstring).
 
     force, moment: (n, 3) required wrench (moment about the world origin). weights: (n, k), rows sum to 1.
     contacts: [m] (n, k, 3) sole contact point of each foot on the floor (world).
+    pivot_height: [m] scalar or (n,) height of the common pivot above the floor (the centre of mass height);
+    ``None``: parallel forces ``F_i = w_i F`` (the pivot at infinity).
     """
     p_star, free_z = dynamic_cop(force, moment)
     mean_c = np.einsum("nk,nki->ni", weights, contacts)
     shift = p_star - mean_c
+    if pivot_height is not None:
+        h = np.broadcast_to(np.asarray(pivot_height, dtype=np.float64), force.shape[:1])
+        if not (np.isfinite(h).all() and (h > 0).all()):
+            raise ValueError("pivot_height must be finite and above the floor")
+        pivot = p_star + force * (h / force[:, 2])[:, None]
     out = []
     for i, body in enumerate(bodies):
         w = weights[:, i:i + 1]
@@ -83,8 +98,23 @@ def split_wrench(force: np.ndarray, moment: np.ndarray, bodies: tuple[str, ...],
         point[:, 2] = 0.0
         torque = np.zeros_like(force)
         torque[:, 2] = w[:, 0] * free_z
-        out.append(GroundReaction(body, w * force, point, torque))
+        f = w * force if pivot_height is None else (w * force[:, 2:3]) * (pivot - point) / h[:, None]
+        out.append(GroundReaction(body, f, point, torque))
     return tuple(out)
+
+
+def com_height(model, motion: Motion) -> np.ndarray:
+    """[m] (n,) height of the whole-body centre of mass above the floor (z = 0), frame by frame."""
+    m = model.model
+    d = mujoco.MjData(m)
+    states = states_from_motion(model, motion)
+    out = np.empty(motion.n_frames)
+    for k in range(motion.n_frames):
+        d.qpos[:] = states.qpos[k]
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        out[k] = d.subtree_com[0, 2]
+    return out
 
 
 def _calcn_poses(model, motion: Motion, sides: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
@@ -137,6 +167,7 @@ def with_ground_reactions(model, motion: Motion, sides: tuple[str, ...], weights
     """
     force, moment = required_wrench(model, motion)
     contacts = sole_points(model, motion, sides, fraction)
-    grfs = split_wrench(force, moment, tuple(f"calcn_{s}" for s in sides), np.asarray(weights, float), contacts)
+    grfs = split_wrench(force, moment, tuple(f"calcn_{s}" for s in sides), np.asarray(weights, float), contacts,
+                        pivot_height=com_height(model, motion))
     return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
                   motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)

@@ -283,8 +283,8 @@ def test_gait_joint_moments_within_normal_ranges(model, slow_walk):
     assert np.abs(result.reserves).max() < 10.0
 
 
-@pytest.mark.xfail(strict=True, reason="not met yet: just after the other heel strike (~54 %) the dynamic CoP "
-                   "runs ~3 cm past the trailing toe (the leading foot's heel rocker jolts the pelvis)")
+@pytest.mark.xfail(strict=True, reason="not met yet: fore-aft the CoP stays within the sole (heel -0.4 cm, toe "
+                   "+1.7 cm), but sideways it strays up to 6.6 cm from the sole line (limit 5 cm)")
 def test_gait_centre_of_pressure_on_the_sole(model, slow_walk):
     """Where a foot carries > 0.1 BW its centre of pressure lies on the sole (as for the planted motions)."""
     from msk.motions.foot import sole_of
@@ -299,16 +299,14 @@ def test_gait_centre_of_pressure_on_the_sole(model, slow_walk):
         assert np.abs(local[:, 2] - sole.z).max() < 0.05
 
 
-@pytest.mark.xfail(strict=True, reason="not met yet: ~5.3 BW at terminal stance, where a normal hip flexor "
-                   "moment (~1 N m/kg) is carried by the iliopsoas")
 def test_gait_hip_contact_force_peak_physiological(model, slow_walk):
     """Hip contact force peak 2.0-5.0 BW (in vivo 2.5-4 BW, static optimisation ~+1 BW)."""
     peak_bw = slow_walk[2].hip.magnitude_bw.max() / 100.0
     assert 2.0 < peak_bw < 5.0, f"hip {peak_bw:.2f} BW"
 
 
-@pytest.mark.xfail(strict=True, reason="not met yet: ~2.1 N m/kg at the second hump (dynamic CoP ~2 cm ahead "
-                   "of the design path)")
+@pytest.mark.xfail(strict=True, reason="not met yet: ~2.1 N m/kg in a jolt of the CoP (+-4 cm frame to frame) "
+                   "just after the other foot's heel strike (~51 %); 1.6 N m/kg around it")
 def test_gait_ankle_moment_peak_physiological(model, slow_walk):
     """Ankle plantarflexor peak below 2 N m/kg (normal 1.2-1.6 N m/kg)."""
     loads = slow_walk[1]

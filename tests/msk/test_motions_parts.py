@@ -67,8 +67,9 @@ def test_rolling_on_the_heel_arc_moves_its_centre_level():
     assert TOE_RADIUS < HEEL_RADIUS
 
 
+@pytest.mark.parametrize("pivot", [None, 0.9])
 @pytest.mark.parametrize("weights", [[1.0, 0.0], [0.3, 0.7], [0.5, 0.5]])
-def test_split_reproduces_the_total_wrench(weights):
+def test_split_reproduces_the_total_wrench(weights, pivot):
     """The feet's forces and free torques sum to the required wrench, about any point (no horizontal free torque)."""
     rng = np.random.default_rng(3)
     n = 7
@@ -76,7 +77,7 @@ def test_split_reproduces_the_total_wrench(weights):
     moment = rng.normal(0, 100, (n, 3))
     contacts = np.stack([rng.normal(0, 0.2, (n, 3)), rng.normal(0, 0.2, (n, 3))], axis=1)
     w = np.tile(weights, (n, 1))
-    grfs = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts)
+    grfs = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts, pivot_height=pivot)
     f_sum = sum(g.force for g in grfs)
     m_sum = sum(np.cross(g.point, g.force) + g.torque for g in grfs)
     np.testing.assert_allclose(f_sum, force, atol=1e-9)
@@ -86,3 +87,24 @@ def test_split_reproduces_the_total_wrench(weights):
     p, _ = dynamic_cop(force, moment)
     residual = moment - np.cross(p, force)
     np.testing.assert_allclose(residual[:, :2], 0.0, atol=1e-9)  # the moment about p* is vertical
+
+
+def test_pivot_split_in_double_support_pushes_with_the_trailing_foot_and_brakes_with_the_leading_one():
+    """A vertical total force midway between the feet: with parallel forces neither foot has any shear; with the
+    pivot at 0.9 m each foot's force points from its CoP at the pivot above the midpoint (trailing foot pushes
+    forward, leading foot brakes, equal and opposite), and each force's line passes through the pivot."""
+    force = np.array([[0.0, 0.0, 800.0]])
+    moment = np.cross(np.array([[0.1, 0.0, 0.0]]), force)  # total force through (0.1, 0, 0)
+    contacts = np.array([[[-0.2, 0.0, 0.0], [0.4, 0.0, 0.0]]])  # trailing toe, leading heel (walking +x)
+    w = np.array([[0.5, 0.5]])
+    parallel = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts)
+    assert all(g.force[0, 0] == 0.0 for g in parallel)
+    trail, lead = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts, pivot_height=0.9)
+    pivot = np.array([0.1, 0.0, 0.9])
+    np.testing.assert_allclose(trail.force[0], 400.0 * (pivot - trail.point[0]) / 0.9, atol=1e-9)
+    np.testing.assert_allclose(trail.force[0, 0], 400.0 * 0.3 / 0.9, rtol=1e-12)  # forward push
+    np.testing.assert_allclose(lead.force[0, 0], -trail.force[0, 0], rtol=1e-12)  # braking
+    for g in (trail, lead):  # the pivot lies on each line of action
+        np.testing.assert_allclose(np.cross(pivot - g.point[0], g.force[0]), 0.0, atol=1e-9)
+    with pytest.raises(ValueError, match="pivot_height"):
+        split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts, pivot_height=0.0)

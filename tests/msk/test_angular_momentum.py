@@ -1,0 +1,67 @@
+"""Oracles for the whole-body angular momentum of the gait solver (msk.motions.angmom.StrideMomentum)."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from msk.model import default_model
+from msk.motions.angmom import StrideMomentum
+from msk.motions.fk import inertial_poses_in_pelvis
+from msk.motions.gait import gait_motion_kinematics, stride_solution
+from msk.motions.gait_curves import gait_pattern
+
+
+@pytest.fixture(scope="module")
+def stride():
+    model = default_model()
+    return model, stride_solution(model, gait_pattern(False))
+
+
+def test_angular_momentum_agrees_with_mujoco(stride):
+    """Our sum over the bodies (pelvis-frame poses, periodic differences) against MuJoCo's subtree_angmom of the
+    world body on the same stride (spline velocities): two methods, within 1 % of the range."""
+    from msk.kinematics import states_from_motion
+
+    model, sol = stride
+    n = sol.u.size
+    ours = StrideMomentum(model, sol.world_from_pelvis).evaluate(*inertial_poses_in_pelvis(model, sol.coordinates),
+                                                                 sol.period / n)["h"]
+    motion = gait_motion_kinematics(model, gait_pattern(False), "r", n + 1)[0]
+    states = states_from_motion(model, motion)
+    d = mujoco.MjData(model.model)
+    ref = np.empty((n, 3))
+    for k in range(n):
+        d.qpos[:], d.qvel[:] = states.qpos[k], states.qvel[k]
+        mujoco.mj_kinematics(model.model, d)
+        mujoco.mj_comPos(model.model, d)
+        mujoco.mj_comVel(model.model, d)
+        mujoco.mj_subtreeVel(model.model, d)
+        ref[k] = d.subtree_angmom[0]
+    inner = slice(10, n - 10)  # the spline velocities are not periodic at the ends
+    scale = np.ptp(ref[inner], axis=0).max()
+    assert scale > 1.0  # [kg m^2/s] walking swings the legs
+    np.testing.assert_allclose(ours[inner], ref[inner], atol=0.01 * scale)
+
+
+def test_linearisation_matches_finite_differences(stride):
+    """d(dH/dt) from StrideMomentum.linear equals the finite difference for a smooth hip-flexion change."""
+    model, sol = stride
+    n = sol.u.size
+    dt = sol.period / n
+    sm = StrideMomentum(model, sol.world_from_pelvis)
+    rot, pos = inertial_poses_in_pelvis(model, sol.coordinates)
+    base = sm.evaluate(rot, pos, dt)
+    eps = 1e-6
+    pert = sol.coordinates.copy()
+    pert[:, model.coordinate_index("hip_flexion_l")] += eps * np.sin(2 * np.pi * sol.u)
+    rot2, pos2 = inertial_poses_in_pelvis(model, pert)
+    fd = (sm.evaluate(rot2, pos2, dt)["hdot"] - base["hdot"]) / eps
+    bodies = np.arange(1, model.model.nbody)
+    dr = np.einsum("nbij,nbkj->nbik", rot2, rot)
+    dth = 0.5 * np.stack([dr[..., 2, 1] - dr[..., 1, 2], dr[..., 0, 2] - dr[..., 2, 0],
+                          dr[..., 1, 0] - dr[..., 0, 1]], -1) / eps
+    lin = sm.linear(base, ((pos2 - pos) / eps)[:, bodies, :, None], dth[:, bodies, :, None], bodies)[..., 0]
+    assert np.abs(fd).max() > 1.0
+    np.testing.assert_allclose(lin, fd, atol=1e-3 * np.abs(fd).max())
