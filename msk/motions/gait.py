@@ -55,6 +55,24 @@ def _periodic(u: np.ndarray, values: np.ndarray) -> CubicSpline:
     return CubicSpline(np.append(u, 1.0), np.vstack([values, values[:1]]), axis=0, bc_type="periodic")
 
 
+#: harmonics of the stride frequency kept in the pelvis path (see :func:`smooth_drift`)
+PELVIS_HARMONICS = 15
+
+
+def smooth_drift(drift: np.ndarray, harmonics: int | None = None) -> np.ndarray:
+    """The periodic pelvis drift (n, 3) [m] without its harmonics above ``harmonics`` (default
+    :data:`PELVIS_HARMONICS`, 12.5 Hz at 1.0 m/s, 15.5 Hz at 1.5 m/s).
+
+    The solved pelvis path carries bursts of a few hundredths of a millimetre at 15-25 Hz where a foot lands
+    (the blend of the two foot-based pelvis positions in double support): invisible in the positions, but
+    (2 pi f)^2 turns them into +-0.4 m/s^2 on the 48 kg of pelvis and trunk, which the dynamic centre of pressure
+    shows as a +-4 cm jolt. Dropping them moves the planted feet by < 0.2 mm (checked by the gait tests)."""
+    k = PELVIS_HARMONICS if harmonics is None else harmonics
+    spec = np.fft.rfft(drift, axis=0)
+    spec[k + 1:] = 0.0
+    return np.fft.irfft(spec, n=drift.shape[0], axis=0)
+
+
 def gait_motion_kinematics(model, pattern: GaitPattern, side: str,
                            n_frames: int) -> tuple[Motion, GaitLoading, StrideSolution]:
     """The stride as a :class:`Motion` without ground reactions, ``n_frames`` from heel strike to heel strike of
@@ -63,7 +81,7 @@ def gait_motion_kinematics(model, pattern: GaitPattern, side: str,
     shift = 0.0 if side == "r" else 0.5
     u = np.linspace(0.0, 1.0, n_frames)
     phase = u + shift  # phase of the right-leading solution
-    drift = _periodic(sol.u, sol.pelvis_position - np.outer(sol.u, sol.stride))
+    drift = _periodic(sol.u, smooth_drift(sol.pelvis_position - np.outer(sol.u, sol.stride)))
     pelvis = drift(np.mod(phase, 1.0)) + np.outer(phase, sol.stride)
     coords = _periodic(sol.u, sol.coordinates)(np.mod(phase, 1.0))
     w_right = np.interp(np.mod(phase, 1.0), np.append(sol.u, 1.0), np.append(sol.weight, sol.weight[0]))

@@ -283,8 +283,6 @@ def test_gait_joint_moments_within_normal_ranges(model, slow_walk):
     assert np.abs(result.reserves).max() < 10.0
 
 
-@pytest.mark.xfail(strict=True, reason="not met yet: fore-aft the CoP stays within the sole (heel -0.4 cm, toe "
-                   "+1.7 cm), but sideways it strays up to 6.6 cm from the sole line (limit 5 cm)")
 def test_gait_centre_of_pressure_on_the_sole(model, slow_walk):
     """Where a foot carries > 0.1 BW its centre of pressure lies on the sole (as for the planted motions)."""
     from msk.motions.foot import sole_of
@@ -305,8 +303,6 @@ def test_gait_hip_contact_force_peak_physiological(model, slow_walk):
     assert 2.0 < peak_bw < 5.0, f"hip {peak_bw:.2f} BW"
 
 
-@pytest.mark.xfail(strict=True, reason="not met yet: ~2.1 N m/kg in a jolt of the CoP (+-4 cm frame to frame) "
-                   "just after the other foot's heel strike (~51 %); 1.6 N m/kg around it")
 def test_gait_ankle_moment_peak_physiological(model, slow_walk):
     """Ankle plantarflexor peak below 2 N m/kg (normal 1.2-1.6 N m/kg)."""
     loads = slow_walk[1]
