@@ -9,6 +9,10 @@
 * Derivatives: cubic splines (not-a-knot) of the coordinates and root position; a quaternion-aware
   :class:`scipy.spatial.transform.RotationSpline` for the root orientation (its rate is in the body frame, which
   is MuJoCo's free-joint convention). ``filter_hz`` applies a 4th-order zero-lag Butterworth low-pass first.
+* One cycle of a periodic motion (uniform time; the last frame repeats the first: coordinates and pelvis
+  rotation within 1e-9, the pelvis displaced by one stride) is extended by :data:`PERIODIC_PAD` frames of the
+  neighbouring cycles on each side before the filter and the splines, so its first and last frames get the
+  velocities and accelerations of the cycle (a not-a-knot spline end would otherwise bend them).
 """
 
 from __future__ import annotations
@@ -24,7 +28,10 @@ from .errors import MotionFormatError, UnknownCoordinateError
 from .model import PELVIS_BODY, ROOT_BODY, MskModel
 from .motion import Motion
 
-__all__ = ["States", "states_from_motion", "pelvis_offset"]
+__all__ = ["States", "states_from_motion", "pelvis_offset", "is_periodic", "PERIODIC_PAD"]
+
+#: frames of the neighbouring cycles added on each side of a periodic motion (see the module docstring)
+PERIODIC_PAD = 20
 
 
 @dataclass(frozen=True)
@@ -104,6 +111,31 @@ def _spline_derivatives(time: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np
     return sp(time, 1), sp(time, 2)
 
 
+def is_periodic(motion: Motion, *, atol: float = 1e-9) -> bool:
+    """True when ``motion`` is one cycle of a periodic motion: at least 4 uniformly timed frames, the last one
+    repeating the first (coordinates and pelvis rotation within ``atol``; the pelvis may advance by a stride), and
+    the motion leaving its first frame as it enters its last (frame-to-frame steps within 10 % of the largest)."""
+    t = motion.time
+    if t.size < 4:
+        return False
+    dt = np.diff(t)
+    x = np.hstack([motion.coordinates, motion.pelvis_rotation.reshape(-1, 9), motion.pelvis_position])
+    slope_in, slope_out = x[1] - x[0], x[-1] - x[-2]  # a cycle leaves its first frame as it enters its last
+    scale = np.abs(np.diff(x, axis=0)).max(initial=0.0)
+    return bool(np.allclose(dt, dt.mean(), rtol=1e-9, atol=0.0)
+                and np.abs(motion.coordinates[-1] - motion.coordinates[0]).max(initial=0.0) <= atol
+                and np.abs(motion.pelvis_rotation[-1] - motion.pelvis_rotation[0]).max() <= atol
+                and np.abs(slope_out - slope_in).max(initial=0.0) <= 0.1 * scale + atol)
+
+
+def _pad_periodic(t, x, shift, p):
+    """x (n, ...) on one cycle (last frame = first + shift) extended by p frames of each neighbouring cycle."""
+    before = x[-1 - p:-1] - shift
+    after = x[1:p + 1] + shift
+    period = t[-1] - t[0]
+    return np.concatenate([t[-1 - p:-1] - period, t, t[1:p + 1] + period]), np.concatenate([before, x, after])
+
+
 def states_from_motion(model: MskModel, motion: Motion, *, filter_hz: float | None = None) -> States:
     """States of ``model`` along ``motion`` (see module docstring). filter_hz: [Hz] low-pass cut-off or None."""
     names = model.coordinate_names
@@ -120,6 +152,12 @@ def states_from_motion(model: MskModel, motion: Motion, *, filter_hz: float | No
     world_from_fb = motion.pelvis_rotation @ fb_from_pelvis.T
     fb_pos = motion.pelvis_position - world_from_fb @ pelvis_in_fb
     quat = Rotation.from_matrix(world_from_fb).as_quat()  # x, y, z, w
+    pad = min(PERIODIC_PAD, n - 2) if is_periodic(motion) else 0
+    if pad:
+        t_full = t
+        _t, coords = _pad_periodic(t, coords, 0.0, pad)
+        _t, fb_pos = _pad_periodic(t, fb_pos, fb_pos[-1] - fb_pos[0], pad)
+        t, quat = _pad_periodic(t, quat, 0.0, pad)
     if filter_hz is not None and n > 1:
         coords = _lowpass(coords, t, filter_hz)
         fb_pos = _lowpass(fb_pos, t, filter_hz)
@@ -136,6 +174,10 @@ def states_from_motion(model: MskModel, motion: Motion, *, filter_hz: float | No
     else:
         ang_vel, ang_acc = np.zeros((n, 3)), np.zeros((n, 3))
     root_vel, root_acc = np.hstack([lin_vel, ang_vel]), np.hstack([lin_acc, ang_acc])
+    if pad:
+        keep = slice(pad, pad + n)
+        t, coords, fb_pos, rot = t_full, coords[keep], fb_pos[keep], rot[keep]
+        coord_vel, coord_acc, root_vel, root_acc = (a[keep] for a in (coord_vel, coord_acc, root_vel, root_acc))
 
     q_wxyz = np.roll(rot.as_quat(), 1, axis=1)
     root_q = np.hstack([fb_pos, q_wxyz])

@@ -17,15 +17,18 @@ load-weighted mean of the ``p_i`` is the *dynamic centre of pressure* ``p*``: th
 required moment is vertical. In single support ``p_i = p*``: the CoP there is not a choice but a consequence of
 the motion.
 
-Each foot's force points from its centre of pressure at a common *pivot* ``Q``: the point of the total force's
-line of action (through ``p*``) at the height of the whole-body centre of mass, ``F_i = w_i F_z (Q - p_i) /
-Q_z``. The forces then sum to ``F`` (``sum w_i p_i = p*``) and, all passing through ``Q``, to the required
-moment; the vertical remainder is a free torque shared by the same weights. The wrench matches the dynamics to
-round-off, and no foot gets a horizontal free torque (a foot cannot apply one). This is the virtual-pivot
-picture of walking (each leg pushes along the line from its foot to a point at or above the centre of mass;
-Maus et al. 2010, J Exp Biol 213:2734): in double support the trailing foot pushes forward while the leading
-foot brakes, as force plates show (~0.15-0.2 BW each at 1-1.3 m/s), where splitting the total force in
-proportion (parallel forces) would leave both feet with the small net shear of the whole body.
+In the sagittal plane each foot's force points from its centre of pressure at a common *pivot* ``Q``: the
+point of the total force's line of action (through ``p*``) at the height of the whole-body centre of mass. With
+``e`` the horizontal forward direction of the pelvis that is ``F_i = w_i F + w_i F_z ((p* - p_i) . e) e / Q_z``:
+the added terms sum to zero (``sum w_i p_i = p*``) and change only the vertical moment, which is recomputed as
+the remainder and shared by the same weights as a free torque. The wrench matches the dynamics to round-off,
+and no foot gets a horizontal free torque (a foot cannot apply one). This is the virtual-pivot picture of
+walking (each leg pushes along the line from its foot to a point at or above the centre of mass; Maus et al.
+2010, J Exp Biol 213:2734): in double support the trailing foot pushes forward while the leading foot brakes,
+as force plates show (~0.15-0.2 BW each at 1-1.3 m/s), where splitting the total force in proportion
+(parallel forces) would leave both feet with the small net shear of the whole body. Sideways the split stays
+parallel: with the feet side by side a pivot would squeeze the legs together (standing with the feet under the
+hips would then need ~0.35 N m/kg of abductor moment in both hips, where quiet standing needs almost none).
 """
 
 from __future__ import annotations
@@ -75,31 +78,41 @@ def dynamic_cop(force: np.ndarray, moment: np.ndarray, floor_z: float = 0.0) -> 
 
 
 def split_wrench(force: np.ndarray, moment: np.ndarray, bodies: tuple[str, ...], weights: np.ndarray,
-                 contacts: np.ndarray, pivot_height: np.ndarray | float | None = None) -> tuple[GroundReaction, ...]:
+                 contacts: np.ndarray, pivot_height: np.ndarray | float | None = None,
+                 forward: np.ndarray | None = None) -> tuple[GroundReaction, ...]:
     """Ground reactions on ``bodies`` (see module docstring).
 
     force, moment: (n, 3) required wrench (moment about the world origin). weights: (n, k), rows sum to 1.
     contacts: [m] (n, k, 3) sole contact point of each foot on the floor (world).
     pivot_height: [m] scalar or (n,) height of the common pivot above the floor (the centre of mass height);
     ``None``: parallel forces ``F_i = w_i F`` (the pivot at infinity).
+    forward: (n, 3) direction of the sagittal pivot (made horizontal and unit); ``None``: the pivot acts in
+    every horizontal direction (every foot's force passes through ``Q``).
     """
     p_star, free_z = dynamic_cop(force, moment)
     mean_c = np.einsum("nk,nki->ni", weights, contacts)
     shift = p_star - mean_c
+    points = contacts + shift[:, None]
+    points[:, :, 2] = 0.0
+    forces = weights[:, :, None] * force[:, None]
     if pivot_height is not None:
         h = np.broadcast_to(np.asarray(pivot_height, dtype=np.float64), force.shape[:1])
         if not (np.isfinite(h).all() and (h > 0).all()):
             raise ValueError("pivot_height must be finite and above the floor")
-        pivot = p_star + force * (h / force[:, 2])[:, None]
+        lever = p_star[:, None] - points  # horizontal (both on the floor)
+        if forward is not None:
+            e = np.array(forward, dtype=np.float64)
+            e[:, 2] = 0.0
+            e /= np.linalg.norm(e, axis=1, keepdims=True)
+            lever = np.einsum("nk,ni->nki", np.einsum("nki,ni->nk", lever, e), e)
+        forces = forces + (weights * (force[:, 2] / h)[:, None])[:, :, None] * lever
+        # the vertical remainder about the origin, shared by the weights
+        free_z = moment[:, 2] - np.cross(points, forces).sum(axis=1)[:, 2]
     out = []
     for i, body in enumerate(bodies):
-        w = weights[:, i:i + 1]
-        point = contacts[:, i] + shift
-        point[:, 2] = 0.0
         torque = np.zeros_like(force)
-        torque[:, 2] = w[:, 0] * free_z
-        f = w * force if pivot_height is None else (w * force[:, 2:3]) * (pivot - point) / h[:, None]
-        out.append(GroundReaction(body, f, point, torque))
+        torque[:, 2] = weights[:, i] * free_z
+        out.append(GroundReaction(body, forces[:, i], points[:, i], torque))
     return tuple(out)
 
 
@@ -168,6 +181,6 @@ def with_ground_reactions(model, motion: Motion, sides: tuple[str, ...], weights
     force, moment = required_wrench(model, motion)
     contacts = sole_points(model, motion, sides, fraction)
     grfs = split_wrench(force, moment, tuple(f"calcn_{s}" for s in sides), np.asarray(weights, float), contacts,
-                        pivot_height=com_height(model, motion))
+                        pivot_height=com_height(model, motion), forward=motion.pelvis_rotation[:, :, 0])
     return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
                   motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)

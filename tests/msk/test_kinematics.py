@@ -8,7 +8,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from msk.errors import UnknownCoordinateError
-from msk.kinematics import states_from_motion
+from msk.kinematics import is_periodic, states_from_motion
 from msk.model import default_model
 from msk.motion import Motion
 
@@ -63,6 +63,28 @@ def test_sinusoids_recover_analytic_derivatives(mm):
     k = 200
     mujoco.mj_differentiatePos(mm.model, dv, t[k + 1] - t[k - 1], st.qpos[k - 1], st.qpos[k + 1])
     np.testing.assert_allclose(dv, st.qvel[k], atol=2e-3 * np.abs(st.qvel[k]).max())
+
+
+def test_one_cycle_of_a_periodic_motion_gets_cycle_derivatives_at_its_ends(mm):
+    """One period of the sinusoids, the pelvis walking 1.2 m per cycle: the first and last frames get the analytic
+    velocities and accelerations too (the neighbouring cycles pad the splines); half a period is not periodic."""
+    t = np.linspace(0.0, 1.0, 201)
+    motion, tr = _sine_motion(mm, t)
+    walking = Motion(t, motion.coordinate_names, motion.coordinates,
+                     motion.pelvis_position + np.outer(t, [0.0, -1.2, 0.0]), motion.pelvis_rotation)
+    assert is_periodic(walking)
+    assert not is_periodic(Motion(t[:101], motion.coordinate_names, motion.coordinates[:101],
+                                  motion.pelvis_position[:101], motion.pelvis_rotation[:101]))
+    st = states_from_motion(mm, walking)
+    w = tr["w"]
+    ends = [0, 1, -2, -1]
+    for k, name in enumerate(tr["names"]):
+        i = mm.coordinate_index(name)
+        np.testing.assert_allclose(st.coordinate_vel[ends, i], tr["amp"][k] * w * np.cos(w * t[ends]), atol=1e-4)
+        np.testing.assert_allclose(st.coordinate_acc[ends, i], -tr["amp"][k] * w**2 * np.sin(w * t[ends]),
+                                   atol=1e-3 * tr["amp"][k] * w**2)
+    np.testing.assert_allclose(st.qacc[0], st.qacc[-1], atol=1e-6 * np.abs(st.qacc).max())
+    np.testing.assert_allclose(st.qvel[0], st.qvel[-1], atol=1e-9 * np.abs(st.qvel).max())
 
 
 def test_pelvis_pose_is_reproduced(mm):

@@ -67,9 +67,9 @@ def test_rolling_on_the_heel_arc_moves_its_centre_level():
     assert TOE_RADIUS < HEEL_RADIUS
 
 
-@pytest.mark.parametrize("pivot", [None, 0.9])
+@pytest.mark.parametrize(("pivot", "forward"), [(None, None), (0.9, None), (0.9, [0.3, -0.9, 0.2])])
 @pytest.mark.parametrize("weights", [[1.0, 0.0], [0.3, 0.7], [0.5, 0.5]])
-def test_split_reproduces_the_total_wrench(weights, pivot):
+def test_split_reproduces_the_total_wrench(weights, pivot, forward):
     """The feet's forces and free torques sum to the required wrench, about any point (no horizontal free torque)."""
     rng = np.random.default_rng(3)
     n = 7
@@ -77,7 +77,8 @@ def test_split_reproduces_the_total_wrench(weights, pivot):
     moment = rng.normal(0, 100, (n, 3))
     contacts = np.stack([rng.normal(0, 0.2, (n, 3)), rng.normal(0, 0.2, (n, 3))], axis=1)
     w = np.tile(weights, (n, 1))
-    grfs = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts, pivot_height=pivot)
+    fwd = None if forward is None else np.tile(forward, (n, 1))
+    grfs = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts, pivot_height=pivot, forward=fwd)
     f_sum = sum(g.force for g in grfs)
     m_sum = sum(np.cross(g.point, g.force) + g.torque for g in grfs)
     np.testing.assert_allclose(f_sum, force, atol=1e-9)
@@ -108,3 +109,22 @@ def test_pivot_split_in_double_support_pushes_with_the_trailing_foot_and_brakes_
         np.testing.assert_allclose(np.cross(pivot - g.point[0], g.force[0]), 0.0, atol=1e-9)
     with pytest.raises(ValueError, match="pivot_height"):
         split_wrench(force, moment, ("calcn_r", "calcn_l"), w, contacts, pivot_height=0.0)
+
+
+def test_sagittal_pivot_leaves_feet_side_by_side_parallel():
+    """Feet side by side across the forward direction (quiet standing, rising from a chair): the sagittal pivot
+    adds nothing, each foot carries its share of the total force (no sideways squeeze of the legs); feet one
+    behind the other along it: the same forces as the full pivot."""
+    force = np.array([[20.0, 0.0, 800.0]])
+    moment = np.cross(np.array([[0.05, 0.0, 0.0]]), force)
+    w = np.array([[0.5, 0.5]])
+    forward = np.array([[1.0, 0.0, 0.0]])
+    side = np.array([[[0.05, -0.1, 0.0], [0.05, 0.1, 0.0]]])
+    for g in split_wrench(force, moment, ("calcn_r", "calcn_l"), w, side, pivot_height=0.9, forward=forward):
+        np.testing.assert_allclose(g.force[0], 0.5 * force[0], atol=1e-12)
+    line = np.array([[[-0.2, 0.0, 0.0], [0.3, 0.0, 0.0]]])
+    full = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, line, pivot_height=0.9)
+    sagittal = split_wrench(force, moment, ("calcn_r", "calcn_l"), w, line, pivot_height=0.9, forward=forward)
+    for a, b in zip(full, sagittal):
+        np.testing.assert_allclose(a.force, b.force, atol=1e-9)
+        np.testing.assert_allclose(a.torque, b.torque, atol=1e-9)
