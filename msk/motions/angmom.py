@@ -96,16 +96,15 @@ class StrideMomentum:
     def linear(self, state: dict, dpos: np.ndarray, dtheta: np.ndarray, bodies: np.ndarray) -> np.ndarray:
         """d(dH/dt) (n, 3, p) for pelvis-frame displacements ``dpos`` (n, k, 3, p) of the centres of mass of
         ``bodies`` (k indices) and small rotations ``dtheta`` (n, k, 3, p) (pelvis axes) of their frames; every
-        other body is held fixed relative to the pelvis."""
-        mass, dt = self.mass, state["dt"]
-        mk = mass[bodies]
-        dpc = np.einsum("k,nkip->nip", mk, dpos) / mass.sum()
-        # displacement of every body relative to the moving whole-body CoM (world axes)
-        dr_all = -np.einsum("nij,njp->nip", self.rp, dpc)[:, None].repeat(mass.size, axis=1)
-        dr_all[:, bodies] += np.einsum("nij,nkjp->nkip", self.rp, dpos)
-        dv_all = _ddt(dr_all, dt)
-        r, v = state["r"][..., None], state["v"][..., None]
-        dh = np.einsum("b,nbip->nip", mass, np.cross(dr_all, v, axis=2) + np.cross(r, dv_all, axis=2))
+        other body is held fixed relative to the pelvis.
+
+        The whole-body CoM moves too, but that drops out: ``sum m_b r_b = sum m_b v_b = 0`` about the CoM, so
+        only the moving bodies' own displacements count."""
+        dt = state["dt"]
+        mk = self.mass[bodies]
+        dr = np.einsum("nij,nkjp->nkip", self.rp, dpos)
+        r, v = state["r"][:, bodies, :, None], state["v"][:, bodies, :, None]
+        dh = np.einsum("k,nkip->nip", mk, np.cross(dr, v, axis=2) + np.cross(r, _ddt(dr, dt), axis=2))
         a = np.einsum("nij,nkjp->nkip", self.rp, dtheta)  # small world rotations
         w = state["w"][:, bodies]
         iw_full = np.einsum("nkij,kj,nklj->nkil", w, self.inertia[bodies], w)

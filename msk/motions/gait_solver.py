@@ -435,9 +435,10 @@ class Stride:
             chain[:, ja, :] -= (self.flat[s] / dpsi[:, ja])[:, None] * dpsi[:, :nj]
             basis = np.moveaxis(self.b[s], 0, 1)  # (n, joint, coefficient)
             full = np.einsum("npj,njc->npjc", chain, basis).reshape(self.n, npr, -1)
-            dp = np.einsum("nkip,npc->nkic", dpos, full)
-            dt_ = np.einsum("nkip,npc->nkic", dth, full)
-            total += self.momentum.linear(aux["hstate"], dp, dt_, bodies)
+            moving = (np.abs(dpos).max(axis=(0, 2, 3)) > 0) | (np.abs(dth).max(axis=(0, 2, 3)) > 0)  # this leg
+            dp = np.einsum("nkip,npc->nkic", dpos[:, moving], full)
+            dt_ = np.einsum("nkip,npc->nkic", dth[:, moving], full)
+            total += self.momentum.linear(aux["hstate"], dp, dt_, bodies[moving])
         return total[:, :2].reshape(2 * self.n, -1) * self.h_weight / self.mg
 
     @property

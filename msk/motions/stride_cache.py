@@ -18,6 +18,8 @@ import dataclasses
 import hashlib
 import importlib.metadata
 import os
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -85,7 +87,11 @@ def cached_stride(model, pattern, solve) -> StrideSolution:
         path = folder / name
         if path.is_file():
             return load_stride(path)
+    print(f"solving the {pattern.name} stride for this subject (once: it is kept in {user_cache_dir()}; "
+          "about 20 s to 2 min)...", file=sys.stderr, flush=True)
+    t0 = time.perf_counter()
     solution = solve()
+    print(f"solved the {pattern.name} stride in {time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)
     try:
         save_stride(user_cache_dir() / name, solution)
     except OSError:  # a read-only home: solving again next time is the only cost
