@@ -14,7 +14,9 @@ turn internal rotators in deep flexion in both. The sit-to-stand hip-rotation re
 at seat-off glmax1 is stretched to 1.46 optimal fibre lengths and pulls 1018 N passively (OpenSim Rajagopal2016
 at the same pose: 436 N; MyoLeg's F0 1294 N vs 984 N and a stiffer passive curve), 25.8 N m of internal rotation
 and 35 N m of abduction the few external rotators cannot cancel. Removing it (or using Lai 2017's gluteus maximus
-tendon slack lengths) brings the rotation reserve from 18.9 to 3-5 N m. Separately, MyoLeg's knee hinges sit at
+tendon slack lengths) brings the rotation reserve from 18.9 to 3-5 N m. It is not MyoLeg-specific: with OpenSim
+Rajagopal2016's own passive forces at the seat-off pose the reserve is 21 N m (the model has no obturators,
+gemelli or quadratus femoris, the external rotators that stay so in flexion). Separately, MyoLeg's knee hinges sit at
 the tibia origin, not at OpenSim's knee centre 8.9 mm away (``--knee``).
 
 Moment arms in mm, OpenSim's sign (positive = rotates the joint towards positive flexion / adduction / internal
@@ -265,6 +267,37 @@ def _decompose(r, k: int, out) -> None:
               f"   ({arms[2, j] * 1e3:5.1f} mm, passive {passive[j]:5.0f} N, total {total[j]:5.0f} N)", file=out)
 
 
+def _opensim_passive_at_frame(r, k: int, model: MskModel, osims: list[Path], out) -> None:
+    """Static optimisation of frame ``k`` alone with the hip muscles' passive forces replaced by OpenSim's at that
+    pose (both legs: the built-in sit-to-stand is symmetric), for each OpenSim model in ``osims``."""
+    import dataclasses
+
+    from msk.static_opt import solve_static_optimization
+
+    P = r.muscle_problem
+    cn, mn = P.coordinate_names, P.muscle_names
+    q = np.degrees(r.states.coordinates[k])
+    pose = {c: float(q[cn.index(c)]) for c in (*(f"{a}_r" for a in AXES), "knee_angle_r")}
+    hip_muscles = list(model.muscles_crossing("hip_r"))
+    rm = r.reaction_maps.get("hip_r")
+    one = {f.name: getattr(P, f.name)[k:k + 1] for f in dataclasses.fields(P)
+           if f.name in ("moment_arms", "force_gain", "force_passive", "target")}
+    for path in osims:
+        passive = one["force_passive"].copy()
+        if path is not None:
+            os_ = opensim_hip_muscles(path, hip_muscles, [pose])
+            for j, name in enumerate(hip_muscles):
+                for side in ("r", "l"):
+                    passive[0, mn.index(name[:-1] + side)] = os_["passive"][0, j]
+        prob = dataclasses.replace(P, **{**one, "force_passive": passive})
+        sol = solve_static_optimization(prob)
+        hip = np.linalg.norm(rm.A[k] @ sol.forces[0] + rm.b[k]) / r.body_weight
+        res = ", ".join(f"{c} {abs(sol.reserves[0, i]):.1f}" for i, c in enumerate(cn)
+                        if abs(sol.reserves[0, i]) > 1.0 and c.endswith("_r")) or "none > 1 N m"
+        label = "MyoLeg's own passive forces" if path is None else f"passive forces of OpenSim {path.name}"
+        print(f"  frame {k} with {label:52s} hip {hip:5.2f} BW; |reserve| [N m]: {res}", file=out)
+
+
 def seat_off_report(model: MskModel, osim: Path | None, out=sys.stdout) -> None:
     """Sit-to-stand: the seat-off frame's hip moments split into passive and active muscle parts, and static
     optimisation again with (a) no glmax1 passive force, (b) no passive force at all, (c) hip-rotation reserves
@@ -301,6 +334,10 @@ def seat_off_report(model: MskModel, osim: Path | None, out=sys.stdout) -> None:
                   f"{pm[2]:.1f}; OpenSim {path.name} {po[0]:.1f} / {po[1]:.1f} / {po[2]:.1f}; glmax1 passive "
                   f"MyoLeg {mine['passive'][0, jj]:.0f} N, OpenSim {os_['passive'][0, jj]:.0f} N; largest moment-arm "
                   f"difference {np.abs(mine['arms'] - os_['arms']).max() * 1e3:.1f} mm", file=out)
+    if osim is not None:
+        print("\nSeat-off frame alone, hip muscles' passive forces from OpenSim at the same pose (MyoLeg's active "
+              "capacities):", file=out)
+        _opensim_passive_at_frame(r, k, model, [None, osim, osim.with_name("RajagopalLaiUhlrich2023.osim")], out)
     print("\nStatic optimisation variants (same kinematics and net joint moments):", file=out)
     _summary("as built", P, S, hip_bw, k, out)
     maps = r.reaction_maps

@@ -6,8 +6,9 @@ give the same moment arms. Tolerance 2 mm, from the known, documented difference
 ``computeMomentArm`` differs from its ``-dL/dq`` by up to 1 mm where glmax1 wraps (msk/wrapping.py); MyoLeg's
 knee is a polynomial fit of OpenSim's knee splines (biarticular hip muscles differ by up to 0.7 mm at knee 90 deg);
 the largest difference measured on this grid is 1.3 mm (glmax1 rotation at 110 deg). The defects this guards
-against are an order larger: glmax1 without its wrap is 22 mm off at 90 deg flexion, and a moment arm of the wrong
-sign in deep flexion (the suspected cause of the sit-to-stand hip-rotation reserve; there is none) is >= 10 mm.
+against are an order larger: glmax1 without its wrap is 22 mm off at 90 deg flexion, and the suspected cause of the
+sit-to-stand hip-rotation reserve, extensors with wrong-signed or oversized rotation/adduction arms in deep flexion,
+would show as >= 10 mm (glmax1's rotation arm is 25.7 mm at 110 deg in OpenSim; a sign error doubles that).
 Poses: hip flexion 0..110 deg by 10 with adduction and rotation 0, knee 0 and 90 deg.
 (scripts/hip_moment_arms_deep_flexion.py prints the full table with passive forces.)
 """
