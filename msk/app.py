@@ -203,7 +203,8 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
         scale = SubjectScale(mass_kg=args.mass, height_m=args.height)
     implant = ImplantConfig(head_radius=args.head_diameter_mm * 5e-4, cup_inclination_deg=args.cup_inclination_deg,
                             cup_anteversion_deg=args.cup_anteversion_deg)
-    model = build_model(scale=scale, implant=implant, hip_wraps=not getattr(args, "myoleg_paths", False))
+    model = build_model(scale=scale, implant=implant, hip_wraps=not getattr(args, "myoleg_paths", False),
+                        lai_glmax=not getattr(args, "rajagopal_glmax", False))
     motion = load_motion(args, model)
     quiet = getattr(args, "quiet", False)
     progress = TqdmProgress("static optimisation", enabled=not quiet)

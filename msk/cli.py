@@ -64,6 +64,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--height", type=_positive(float), default=None, help="subject height [m] (scales the model)")
     s.add_argument("--myoleg-paths", action="store_true",
                    help="use MyoLeg's own muscle paths (without the restored Rajagopal hip wrap surfaces)")
+    s.add_argument("--rajagopal-glmax", action="store_true",
+                   help="keep Rajagopal 2016's gluteus maximus tendon slack lengths (default: Lai et al. 2017's "
+                        "longer ones, for deep hip flexion)")
     s.add_argument("--criterion", choices=("activation", "min-hip-force"), default="activation",
                    help="static-optimisation criterion (sum of squared activations)")
     s.add_argument("--hip", choices=("tha", "natural"), default="tha",

@@ -156,12 +156,36 @@ def _compile(spec: mujoco.MjSpec, analysis: bool) -> mujoco.MjModel:
     return m
 
 
-def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool) -> mujoco.MjSpec:
+#: [m] longer gluteus maximus tendon slack lengths of Lai et al. (2017), kept in RajagopalLaiUhlrich2023.osim
+#: (0.0873 / 0.109 / 0.103 m there against Rajagopal 2016's 0.0488 / 0.0679 / 0.0697 m, which MyoLeg has): with
+#: Rajagopal's, glmax1 is stretched to 1.46 optimal fibre lengths at the seat-off of rising from a chair (105 deg
+#: hip flexion) and pulls ~1 kN passively, an internal rotation moment of ~26 N m that nothing can cancel
+#: (a hip-rotation reserve of ~19 N m; scripts/hip_moment_arms_deep_flexion.py --seat-off). MyoLeg's glmax1/2
+#: carry Rajagopal's optimal fibre and tendon slack lengths exactly; its glmax3 does not (its length range implies
+#: an optimal fibre length of 0.41 m, not 0.167 m, with normalised lengths from 1.37): the same shift there is a
+#: smaller change of normalised length (0.08 instead of 0.20).
+LAI2017_GLMAX_SLACK_SHIFT = {"glmax1": 0.0873 - 0.048840888946285299, "glmax2": 0.109 - 0.067887151179264096,
+                             "glmax3": 0.103 - 0.069716605884370703}
+
+
+def _lengthen_glmax_tendons(spec: mujoco.MjSpec) -> None:
+    """Apply :data:`LAI2017_GLMAX_SLACK_SHIFT` on both sides: each muscle's length range moves by the shift at
+    both ends, which keeps MuJoCo's optimal fibre length ``(lr1 - lr0) / (range1 - range0)`` and lengthens its
+    tendon ``lr0 - range0 L0`` by the shift."""
+    for base, shift in LAI2017_GLMAX_SLACK_SHIFT.items():
+        for side in SIDES:
+            act = spec.actuator(f"{base}_{side}")
+            act.lengthrange = np.array(act.lengthrange) + shift
+
+
+def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool = False) -> mujoco.MjSpec:
     spec = load_myoleg_spec()
     if hip_wraps:  # before scaling, so the wrap geometry scales with the bones
         from .wrapping import add_hip_wrap_surfaces
 
         add_hip_wrap_surfaces(spec)
+    if lai_glmax:  # after the wraps (which pin MyoLeg's length ranges), before scaling (which scales them)
+        _lengthen_glmax_tendons(spec)
     if scale is not None:
         from .scaling import scale_spec
 
@@ -174,10 +198,10 @@ def _names(model: mujoco.MjModel, objtype: mujoco.mjtObj, count: int) -> tuple[s
     return tuple(mujoco.mj_id2name(model, objtype, i) or "" for i in range(count))
 
 
-def _rebuild(scale, implant, xml, hip_wraps=False):
+def _rebuild(scale, implant, xml, hip_wraps=False, lai_glmax=False):
     if xml is not None:
         return model_from_xml(xml)
-    return build_model(scale=scale, implant=implant, hip_wraps=hip_wraps)
+    return build_model(scale=scale, implant=implant, hip_wraps=hip_wraps, lai_glmax=lai_glmax)
 
 
 @dataclass(frozen=True, eq=False)
@@ -195,10 +219,11 @@ class MskModel:
     muscle_names: tuple[str, ...]
     xml: str | None = None
     hip_wraps: bool = False
+    lai_glmax: bool = False
     _cache: dict = field(default_factory=dict, repr=False)
 
     def __reduce__(self):
-        return (_rebuild, (self.scale, self.implant, self.xml, self.hip_wraps))
+        return (_rebuild, (self.scale, self.implant, self.xml, self.hip_wraps, self.lai_glmax))
 
     # ---------------------------------------------------------------- names
     def _id(self, objtype: mujoco.mjtObj, kind: str, name: str, model: mujoco.MjModel | None = None) -> int:
@@ -395,9 +420,9 @@ def _check_side(side: str) -> str:
     return side
 
 
-def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False) -> MskModel:
+def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False, lai_glmax=False) -> MskModel:
     muscles = _names(model, mujoco.mjtObj.mjOBJ_ACTUATOR, model.nu)
-    mm = MskModel(model, analysis, scale, implant, tuple(coords), muscles, xml, hip_wraps)
+    mm = MskModel(model, analysis, scale, implant, tuple(coords), muscles, xml, hip_wraps, lai_glmax)
     mm.joint_id(ROOT_JOINT)
     for n in coords:
         mm.joint_id(n)
@@ -407,19 +432,22 @@ def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False) -> Ms
     return mm
 
 
-def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: bool = True) -> MskModel:
+def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: bool = True,
+                lai_glmax: bool = True) -> MskModel:
     """Compose MyoLeg + project pieces.
 
     scale: :class:`msk.scaling.SubjectScale` or None (generic model). implant: sites of the implant head and cup.
     hip_wraps: restore the glmax1/glmax2/psoas/iliacus pelvis wrap cylinders of Rajagopal 2016 that MyoLeg's
         conversion dropped (:mod:`msk.wrapping`; paths within 0.5 mm of OpenSim's over the hip's range, glmax1
         moment arm at 90 deg flexion -31 mm instead of -9 mm). Default on; False gives MyoLeg's own paths.
+    lai_glmax: the longer gluteus maximus tendons of Lai et al. (2017) (:data:`LAI2017_GLMAX_SLACK_SHIFT`), for
+        deep hip flexion. Default on; False keeps Rajagopal 2016's (MyoLeg's).
     """
     implant = ImplantConfig() if implant is None else implant
-    model = _compile(_myoleg_spec(scale, implant, hip_wraps), analysis=False)
-    analysis = _compile(_myoleg_spec(scale, implant, hip_wraps), analysis=True)
+    model = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax), analysis=False)
+    analysis = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax), analysis=True)
     coords = tuple(f"{c}_{s}" for s in SIDES for c in _COORDS_PER_SIDE)
-    return _finish(model, analysis, scale, implant, coords, None, hip_wraps)
+    return _finish(model, analysis, scale, implant, coords, None, hip_wraps, lai_glmax)
 
 
 def model_from_xml(xml: str) -> MskModel:

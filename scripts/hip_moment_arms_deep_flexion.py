@@ -159,22 +159,6 @@ def print_table(ours: dict, theirs: dict | None, muscles: list[str], flex_deg, f
 #: Tendon slack length changes [m] of RajagopalLaiUhlrich2023 (Lai et al. 2017, deep-flexion passive forces) over
 #: Rajagopal2016 for the gluteus maximus (optimal fibre lengths unchanged): glmax1 48.8 -> 87.3 mm, glmax2
 #: 67.9 -> 109.0, glmax3 69.7 -> 103.0 (../shared/reference/rajagopal2016/*.osim, <tendon_slack_length>).
-LAI_TENDON_SLACK_SHIFT = {"glmax1": 0.0873 - 0.048840888946285299, "glmax2": 0.109 - 0.067887151179264096,
-                          "glmax3": 0.103 - 0.069716605884370703}
-
-
-def shift_tendon_slack(model: MskModel, shift: dict[str, float]) -> MskModel:
-    """``model`` (a fresh one: edited in place) with each named muscle's tendon slack length longer by ``shift``
-    [m] on both sides: ``actuator_lengthrange`` moves by the shift at both ends, which keeps MuJoCo's optimal
-    fibre length ``(lr1 - lr0) / (range1 - range0)`` and moves its tendon length ``lr0 - range0 L0``."""
-    for base, dl in shift.items():
-        for side in ("r", "l"):
-            i = model.muscle_id(f"{base}_{side}")
-            for m in (model.model, model.analysis_model):
-                m.actuator_lengthrange[i] += dl
-    return model
-
-
 #: Rajagopal2016 ``walker_knee_r``: the child frame's offset in the tibia body [m] (``tibia_r_offset`` translation).
 #: OpenSim rotates the tibia about this point; MyoLeg's knee hinges sit at the tibia body origin (``pos="0 0 0"``),
 #: 8.9 mm away, so at 90 deg knee flexion MyoLeg's tibia is 11.8 mm more proximal and 4.7 mm more anterior than
@@ -339,7 +323,7 @@ def seat_off_report(model: MskModel, osim: Path | None, out=sys.stdout) -> None:
               "capacities):", file=out)
         _opensim_passive_at_frame(r, k, model, [None, osim, osim.with_name("RajagopalLaiUhlrich2023.osim")], out)
     print("\nStatic optimisation variants (same kinematics and net joint moments):", file=out)
-    _summary("as built", P, S, hip_bw, k, out)
+    _summary("Rajagopal 2016 glmax (lai_glmax=False)", P, S, hip_bw, k, out)
     maps = r.reaction_maps
     no_gmax1 = P.force_passive.copy()
     no_gmax1[:, [mn.index("glmax1_r"), mn.index("glmax1_l")]] = 0.0
@@ -354,15 +338,15 @@ def seat_off_report(model: MskModel, osim: Path | None, out=sys.stdout) -> None:
     failed = sol.failed_frames
     print(f"{'(c) hip-rotation reserves capped at 1 N m':44s} infeasible (muscles alone cannot) at {len(failed)} "
           f"frames: t = {r.time[min(failed)]:.3f}..{r.time[max(failed)]:.3f} s" if failed else "(c) feasible", file=out)
-    lai = shift_tendon_slack(build_model(), LAI_TENDON_SLACK_SHIFT)
+    lai = build_model()  # lai_glmax on (the default since the audit)
     r2 = simulate(builtin_motion("sit-to-stand", model=lai), model=lai)
     _summary("(d) Lai 2017 glmax1-3 tendon slack lengths", r2.muscle_problem, r2.muscle_solution,
              r2.hip.magnitude_bw / 100.0, k, out)
     print("with (d):", file=out)
     _decompose(r2, k, out)
     with opensim_knee_centre():
-        for label, model_k in (("(e) knee hinges at OpenSim's centre", build_model()),
-                               ("(f) (e) + (d)", shift_tendon_slack(build_model(), LAI_TENDON_SLACK_SHIFT))):
+        for label, model_k in (("(e) knee hinges at OpenSim's centre", build_model(lai_glmax=False)),
+                               ("(f) (e) + (d)", build_model())):
             r3 = simulate(builtin_motion("sit-to-stand", model=model_k), model=model_k)
             k3 = int(np.argmax(r3.hip.magnitude_bw))
             _summary(label, r3.muscle_problem, r3.muscle_solution, r3.hip.magnitude_bw / 100.0, k3, out)
@@ -376,7 +360,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seat-off", action="store_true", help="also break down the sit-to-stand seat-off reserves")
     p.add_argument("--knee", action="store_true", help="also compare knee moment arms (MyoLeg's knee centre)")
     args = p.parse_args(argv)
-    model = build_model()
+    model = build_model(lai_glmax=False)  # MyoLeg's (Rajagopal 2016) muscle parameters, as OpenSim's model has
     muscles = list(model.muscles_crossing("hip_r"))
     poses = [{"hip_flexion_r": f, "hip_adduction_r": 0.0, "hip_rotation_r": 0.0, "knee_angle_r": args.knee_deg}
              for f in FLEXION_DEG]
