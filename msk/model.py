@@ -178,8 +178,29 @@ def _lengthen_glmax_tendons(spec: mujoco.MjSpec) -> None:
             act.lengthrange = np.array(act.lengthrange) + shift
 
 
+#: [m] Rajagopal 2016's knee centre in the right tibia frame: the ``walker_knee_r`` child frame (``tibia_r_offset``)
+#: about which OpenSim turns the tibia. MyoLeg's knee hinges sit at the tibia origin, 8.9 mm away, so at 90 deg of
+#: knee flexion its tibia is 11.8 mm more proximal and 4.7 mm more anterior than OpenSim's, and the hamstrings,
+#: gracilis, sartorius and biceps short head are 9-13 mm too short (scripts/hip_moment_arms_deep_flexion.py
+#: --knee); with the hinges here every knee muscle's length is within 0.3 mm of OpenSim's.
+OPENSIM_KNEE_CENTRE_IN_TIBIA_R = (-0.0080895399999999992, -0.0035347999999999998, -0.00148474)
+KNEE_HINGES = ("knee_angle", "knee_angle_rotation2", "knee_angle_rotation3")
+
+
+def _knee_hinges_at_opensim_centre(spec: mujoco.MjSpec) -> None:
+    """Put MyoLeg's three knee hinges (both sides, the left mirrored in z) at :data:`OPENSIM_KNEE_CENTRE_IN_TIBIA_R`."""
+    centre = np.array(OPENSIM_KNEE_CENTRE_IN_TIBIA_R)
+    for side, mirror in (("r", 1.0), ("l", -1.0)):
+        for name in KNEE_HINGES:
+            joint = spec.joint(f"{name}_{side}")
+            if np.any(np.array(joint.pos) != 0.0):
+                raise ValueError(f"MyoLeg's {joint.name} is no longer at the tibia origin: {joint.pos}")
+            joint.pos = centre * np.array([1.0, 1.0, mirror])
+
+
 def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool = False) -> mujoco.MjSpec:
     spec = load_myoleg_spec()
+    _knee_hinges_at_opensim_centre(spec)
     if hip_wraps:  # before scaling, so the wrap geometry scales with the bones
         from .wrapping import add_hip_wrap_surfaces
 

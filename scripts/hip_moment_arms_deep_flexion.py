@@ -28,7 +28,6 @@ rotation). A row is flagged ``*`` when some axis differs by more than ``--flag-m
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 import sys
 from pathlib import Path
@@ -159,56 +158,23 @@ def print_table(ours: dict, theirs: dict | None, muscles: list[str], flex_deg, f
 #: Tendon slack length changes [m] of RajagopalLaiUhlrich2023 (Lai et al. 2017, deep-flexion passive forces) over
 #: Rajagopal2016 for the gluteus maximus (optimal fibre lengths unchanged): glmax1 48.8 -> 87.3 mm, glmax2
 #: 67.9 -> 109.0, glmax3 69.7 -> 103.0 (../shared/reference/rajagopal2016/*.osim, <tendon_slack_length>).
-#: Rajagopal2016 ``walker_knee_r``: the child frame's offset in the tibia body [m] (``tibia_r_offset`` translation).
-#: OpenSim rotates the tibia about this point; MyoLeg's knee hinges sit at the tibia body origin (``pos="0 0 0"``),
-#: 8.9 mm away, so at 90 deg knee flexion MyoLeg's tibia is 11.8 mm more proximal and 4.7 mm more anterior than
-#: OpenSim's (MyoLeg's slide translations are OpenSim's splines, so nothing compensates).
-OPENSIM_KNEE_CENTRE_IN_TIBIA = (-0.0080895399999999992, -0.0035347999999999998, -0.00148474)
-KNEE_HINGES = ("knee_angle", "knee_angle_rotation2", "knee_angle_rotation3")
-
-
-@contextlib.contextmanager
-def opensim_knee_centre():
-    """Inside this block :func:`msk.model.build_model` builds MyoLeg with its three knee hinges at OpenSim's knee
-    centre (left side mirrored in z). A diagnostic: the lead owns the model composition."""
-    import msk.model as model_module
-
-    load = model_module.load_myoleg_spec
-
-    def patched():
-        spec = load()
-        for side, z in (("r", 1.0), ("l", -1.0)):
-            for name in KNEE_HINGES:
-                spec.joint(f"{name}_{side}").pos = np.array(OPENSIM_KNEE_CENTRE_IN_TIBIA) * [1.0, 1.0, z]
-        return spec
-
-    model_module.load_myoleg_spec = patched
-    try:
-        yield
-    finally:
-        model_module.load_myoleg_spec = load
-
-
 KNEE_MUSCLES = ("bflh_r", "bfsh_r", "semimem_r", "semiten_r", "grac_r", "sart_r", "recfem_r", "vaslat_r", "gasmed_r")
 
 
 def knee_report(osim: Path, out=sys.stdout) -> None:
-    """Knee moment arms and musculotendon lengths of knee muscles vs OpenSim, MyoLeg as built and with the knee
-    hinges at OpenSim's knee centre (hip flexion 105 deg, the seat-off posture)."""
+    """Knee moment arms and musculotendon lengths of knee muscles vs OpenSim, MyoLeg as built (knee hinges at
+    OpenSim's knee centre, msk.model.OPENSIM_KNEE_CENTRE_IN_TIBIA_R), hip flexion 105 deg (the seat-off posture)."""
     knee_deg = (10.0, 30.0, 60.0, 90.0, 110.0)
     poses = [{"hip_flexion_r": 105.0, "knee_angle_r": k} for k in knee_deg]
     theirs = opensim_hip_muscles(osim, list(KNEE_MUSCLES), poses, axes=("knee_angle",))
-    with opensim_knee_centre():
-        fixed = build_model()
-    for label, model in (("as built", build_model()), ("knee hinges at OpenSim's centre", fixed)):
-        ours = myoleg_hip_muscles(model, list(KNEE_MUSCLES), poses, axes=("knee_angle",))
-        print(f"\nKnee moment arms [mm] MyoLeg ({label}) / OpenSim, and length MyoLeg - OpenSim [mm], at knee "
-              f"{', '.join(f'{k:g}' for k in knee_deg)} deg:", file=out)
-        for j, name in enumerate(KNEE_MUSCLES):
-            arms = " ".join(f"{a * 1e3:5.1f}/{b * 1e3:5.1f}" for a, b in zip(ours["arms"][:, 0, j],
-                                                                               theirs["arms"][:, 0, j]))
-            dl = " ".join(f"{x * 1e3:5.1f}" for x in ours["length"][:, j] - theirs["length"][:, j])
-            print(f"  {name:10s} {arms}   dL {dl}", file=out)
+    ours = myoleg_hip_muscles(build_model(), list(KNEE_MUSCLES), poses, axes=("knee_angle",))
+    print(f"\nKnee moment arms [mm] MyoLeg / OpenSim, and length MyoLeg - OpenSim [mm], at knee "
+          f"{', '.join(f'{k:g}' for k in knee_deg)} deg:", file=out)
+    for j, name in enumerate(KNEE_MUSCLES):
+        arms = " ".join(f"{a * 1e3:5.1f}/{b * 1e3:5.1f}" for a, b in zip(ours["arms"][:, 0, j],
+                                                                           theirs["arms"][:, 0, j]))
+        dl = " ".join(f"{x * 1e3:5.1f}" for x in ours["length"][:, j] - theirs["length"][:, j])
+        print(f"  {name:10s} {arms}   dL {dl}", file=out)
 
 
 def _solve(problem, maps, model, **kw):
@@ -344,12 +310,6 @@ def seat_off_report(model: MskModel, osim: Path | None, out=sys.stdout) -> None:
              r2.hip.magnitude_bw / 100.0, k, out)
     print("with (d):", file=out)
     _decompose(r2, k, out)
-    with opensim_knee_centre():
-        for label, model_k in (("(e) knee hinges at OpenSim's centre", build_model(lai_glmax=False)),
-                               ("(f) (e) + (d)", build_model())):
-            r3 = simulate(builtin_motion("sit-to-stand", model=model_k), model=model_k)
-            k3 = int(np.argmax(r3.hip.magnitude_bw))
-            _summary(label, r3.muscle_problem, r3.muscle_solution, r3.hip.magnitude_bw / 100.0, k3, out)
 
 
 def main(argv: list[str] | None = None) -> int:

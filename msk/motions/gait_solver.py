@@ -88,9 +88,10 @@ SWING_FILLED = ("hip_flexion", "hip_adduction", "knee_angle")
 #: [1] rate of change of the whole-body angular momentum about the CoM, as the CoP shift it causes, dH/dt / (m g)
 #: [m]: MyoLeg has no arms, and without this the legs alone swing H through twice the range the same model shows
 #: on the shared real trial (the swing leg's terminal-swing brake then tips the stance leg's ground force
-#: backwards in late stance: a hip flexor moment ~1 N m/kg and ~5.3 BW of hip force); 0.5 gives a range like
-#: the trial's and keeps the joint angles' correlation with it (see tests/msk/test_motions.py)
-W_H = 0.5
+#: backwards in late stance: a hip flexor moment ~1 N m/kg and ~5.3 BW of hip force); 0.7 gives a range like
+#: the trial's (-1.8..2.9 against -1.7..4.1 kg m^2/s) and keeps the joint angles' correlation with it (r >= 0.93,
+#: tests/msk/test_motions.py; 0.5 gives r 0.90 for the ankle and 1.0 a hip peak 0.2 BW higher)
+W_H = 0.7
 _FD = 1e-6  # [rad] finite-difference step of the contact-point Jacobian
 
 
