@@ -187,17 +187,22 @@ def report(ours: HipForceSeries, peer: HipForceSeries, out=sys.stdout, stance=RI
     return result
 
 
-def run_ours(reference: Path, criterion: str = "activation", out=sys.stdout) -> tuple[HipForceSeries, float]:
+def run_ours(reference: Path, criterion: str = "activation", out=sys.stdout,
+             rajagopal_glmax: bool = False) -> tuple[HipForceSeries, float]:
     """Our pipeline on the whole trial (no extra filtering: the IK file is filtered, OpenSim gets it as is).
 
-    Returns the right-hip series and the whole pipeline's seconds per frame."""
+    rajagopal_glmax: Rajagopal 2016's gluteus maximus tendons (as the OpenSim model has) instead of our default,
+    Lai et al. 2017's (msk.model.LAI2017_GLMAX_SLACK_SHIFT). Returns the right-hip series and the whole pipeline's
+    seconds per frame."""
     from msk.io.convert import load_opensim_motion
+    from msk.model import build_model, default_model
     from msk.pipeline import simulate
 
     walk = reference / TRIAL
     motion = load_opensim_motion(walk / IK_FILE, walk / GRF_FILE, walk / GRF_XML, filter_kinematics_hz=None,
                                  filter_grf_hz=None)
-    result = simulate(motion, side="r", criterion=criterion)
+    model = build_model(lai_glmax=False) if rajagopal_glmax else default_model()
+    result = simulate(motion, model=model, side="r", criterion=criterion)
     n = len(result.time)
     t = result.timings
     sol = result.muscle_solution
@@ -207,7 +212,9 @@ def run_ours(reference: Path, criterion: str = "activation", out=sys.stdout) -> 
           f"ms/frame); failed frames {list(sol.failed_frames)}; frames with reserves > 1 N m: "
           f"{len(sol.reserve_frames)}; max |reserve| {np.nanmax(np.abs(sol.reserves)):.2f} N m", file=out)
     hip = result.hip
-    return HipForceSeries(f"msk pipeline, MyoLeg ({result.body_weight / GRAVITY:.1f} kg), criterion {criterion}",
+    glmax = "Rajagopal 2016" if rajagopal_glmax else "Lai 2017"
+    return HipForceSeries(f"msk pipeline, MyoLeg ({result.body_weight / GRAVITY:.1f} kg, {glmax} glmax tendons), "
+                          f"criterion {criterion}",
                           np.asarray(result.time), hip.magnitude / hip.body_weight,
                           t.static_optimization / n), t.total / n
 
@@ -217,10 +224,12 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--reference", type=Path, default=Path(__file__).resolve().parents[2] / "shared" / "reference")
     parser.add_argument("--criterion", default="activation", choices=("activation", "min_hip_force"))
     parser.add_argument("--no-opensim", action="store_true", help="compare with the stored Gait2392 output only")
+    parser.add_argument("--rajagopal-glmax", action="store_true",
+                        help="our model with Rajagopal 2016's gluteus maximus tendons, like the OpenSim model")
     args = parser.parse_args(argv)
     if not (args.reference / TRIAL).is_dir():
         parser.error(f"{args.reference / TRIAL} not found (--reference)")
-    ours, pipeline_per_frame = run_ours(args.reference, args.criterion)
+    ours, pipeline_per_frame = run_ours(args.reference, args.criterion, rajagopal_glmax=args.rajagopal_glmax)
     peers = []
     if not args.no_opensim and opensim_available():
         with tempfile.TemporaryDirectory(prefix="compare_opensim_") as work:
