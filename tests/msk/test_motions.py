@@ -188,6 +188,26 @@ def _humps(pct, fz):
     return (fz[pct <= 30].max(), fz[(pct >= 20) & (pct <= 40)].min(), fz[(pct >= 30) & (pct <= 65)].max())
 
 
+@pytest.mark.parametrize("name", ["gait", "gait-fast"])
+def test_gait_double_support_trailing_foot_pushes_leading_foot_brakes(model, name):
+    """Force plates in double support: the trailing foot's shear is propulsive, the leading foot's braking (each
+    ~0.1-0.2 BW), far more than their small sum, the whole body's (msk.motions.grf, sagittal pivot)."""
+    motion = _motion(model, name)
+    forward = motion.pelvis_rotation[:, :, 0] * np.array([1.0, 1.0, 0.0])
+    forward /= np.linalg.norm(forward, axis=1, keepdims=True)
+    g_r, g_l = motion.ground_reaction("calcn_r"), motion.ground_reaction("calcn_l")
+    w = g_r.force[:, 2] / (g_r.force[:, 2] + g_l.force[:, 2])
+    pct = motion.cycle_percent
+    early = (pct < 30) & (w > 0.3) & (w < 0.7)  # right foot leading (just after its heel strike)
+    late = (pct > 30) & (w > 0.3) & (w < 0.7)  # right foot trailing
+    assert early.sum() >= 2 and late.sum() >= 2
+    shear_r = np.einsum("ni,ni->n", g_r.force, forward) / model.weight
+    shear_l = np.einsum("ni,ni->n", g_l.force, forward) / model.weight
+    assert (shear_r[early] < -0.05).all() and (shear_l[early] > 0.05).all()
+    assert (shear_r[late] > 0.05).all() and (shear_l[late] < -0.05).all()
+    assert (np.abs(shear_r + shear_l)[early | late] < np.abs(shear_r)[early | late]).all()
+
+
 @pytest.mark.reference
 def test_gait_vertical_grf_humps_match_real_trial(model, reference_dir):
     """Two humps, each within 15 % of subject01's right-plate peaks (body-weight normalised, 72.6 kg)."""
