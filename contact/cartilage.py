@@ -474,11 +474,13 @@ def surface_cop(contact: ContactSeries, model: CartilageModel) -> np.ndarray:
 
 def solve_cartilage(model: CartilageModel, push_in_hip_n, *, law: SpringLaw | None = None,
                     femoral_law: SpringLaw | None = None, rotations=None, tol: float = 1e-10,
-                    max_iter: int = 50, progress=None) -> CartilageSeries:
+                    max_iter: int = 100, progress=None) -> CartilageSeries:
     """Solve a history of loads (n_frames, 3) [N] pushing the head INTO the acetabulum (hip frame).
 
     law: acetabular layer law (default: log, E = 10 MPa, nu = 0.43); femoral_law: femoral layer law (default:
     the same law, i.e. the lumped layer); rotations (n_frames, 3, 3) hip_from_head or None (neutral).
+    max_iter: Newton iterations per frame; a load on the rim of the cartilage with the log law's stiffening can
+    need ~80 (the shared walking trial's late stance at CE 30 deg), where the liner needs < 20.
     """
     f = np.asarray(push_in_hip_n, dtype=float)
     if f.ndim != 2 or f.shape[1] != 3:
