@@ -17,7 +17,7 @@ from scipy.interpolate import CubicSpline
 from ..kinematics import states_from_motion
 from ..motion import Motion
 
-__all__ = ["angular_momentum_cop_shift"]
+__all__ = ["angular_momentum_cop_shift", "StrideMomentum", "small_rotation"]
 
 
 def _periodic(u: np.ndarray, values: np.ndarray) -> CubicSpline:
@@ -62,7 +62,9 @@ def _ddt(x: np.ndarray, dt: float) -> np.ndarray:
     return (np.roll(x, -1, axis=0) - np.roll(x, 1, axis=0)) / (2.0 * dt)
 
 
-def _vee(m: np.ndarray) -> np.ndarray:
+def small_rotation(m: np.ndarray) -> np.ndarray:
+    """(..., 3) axial vector of the skew part of (..., 3, 3) matrices: the rotation vector of a rotation close to
+    the identity, or the angular velocity of ``dR/dt R^T``."""
     return 0.5 * np.stack([m[..., 2, 1] - m[..., 1, 2], m[..., 0, 2] - m[..., 2, 0], m[..., 1, 0] - m[..., 0, 1]], -1)
 
 
@@ -88,7 +90,7 @@ class StrideMomentum:
         r = np.einsum("nij,nbj->nbi", self.rp, pos - pc[:, None])
         v = _ddt(r, dt)
         w = self.rp[:, None] @ rot
-        omega = _vee(_ddt(w, dt) @ np.swapaxes(w, -1, -2))
+        omega = small_rotation(_ddt(w, dt) @ np.swapaxes(w, -1, -2))
         iw = np.einsum("nbij,bj,nbkj,nbk->nbi", w, self.inertia, w, omega)  # W I W^T omega
         h = np.einsum("b,nbi->ni", mass, np.cross(r, v)) + iw.sum(axis=1)
         return dict(h=h, hdot=_ddt(h, dt), r=r, v=v, w=w, omega=omega, iw=iw, dt=dt)

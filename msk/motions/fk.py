@@ -19,6 +19,16 @@ def full_coordinates(model, named: dict[str, np.ndarray], n: int) -> np.ndarray:
     return coords
 
 
+def _qpos_in_pelvis_frame(model, coords: np.ndarray) -> np.ndarray:
+    """qpos (n, nq) for coords (n, 14) with the root placed so that the world frame is the pelvis frame."""
+    fb_from_pelvis, pelvis_in_fb = pelvis_offset(model)
+    world_from_fb = fb_from_pelvis.T
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, world_from_fb.ravel())
+    root = np.concatenate([-world_from_fb @ pelvis_in_fb, quat])
+    return model.full_qpos(np.tile(root, (coords.shape[0], 1)), coords)
+
+
 def poses_in_pelvis(model, coords: np.ndarray, bodies: tuple[str, ...], *, with_com: bool = False):
     """``pelvis_from_body`` rotations (n, k, 3, 3) and origins [m] (n, k, 3) of ``bodies`` for coords (n, 14).
 
@@ -26,12 +36,7 @@ def poses_in_pelvis(model, coords: np.ndarray, bodies: tuple[str, ...], *, with_
     """
     m = model.model
     d = mujoco.MjData(m)
-    fb_from_pelvis, pelvis_in_fb = pelvis_offset(model)
-    world_from_fb = fb_from_pelvis.T  # pelvis frame == world frame for this evaluation
-    quat = np.zeros(4)
-    mujoco.mju_mat2Quat(quat, world_from_fb.ravel())
-    root = np.concatenate([-world_from_fb @ pelvis_in_fb, quat])
-    qpos = model.full_qpos(np.tile(root, (coords.shape[0], 1)), coords)
+    qpos = _qpos_in_pelvis_frame(model, coords)
     ids = [model.body_id(b) for b in bodies]
     rot = np.empty((coords.shape[0], len(ids), 3, 3))
     pos = np.empty((coords.shape[0], len(ids), 3))
@@ -52,12 +57,7 @@ def inertial_poses_in_pelvis(model, coords: np.ndarray) -> tuple[np.ndarray, np.
     of mass [m] (n, nbody, 3) (row 0 is the world body: zero mass)."""
     m = model.model
     d = mujoco.MjData(m)
-    fb_from_pelvis, pelvis_in_fb = pelvis_offset(model)
-    world_from_fb = fb_from_pelvis.T
-    quat = np.zeros(4)
-    mujoco.mju_mat2Quat(quat, world_from_fb.ravel())
-    root = np.concatenate([-world_from_fb @ pelvis_in_fb, quat])
-    qpos = model.full_qpos(np.tile(root, (coords.shape[0], 1)), coords)
+    qpos = _qpos_in_pelvis_frame(model, coords)
     rot = np.empty((coords.shape[0], m.nbody, 3, 3))
     pos = np.empty((coords.shape[0], m.nbody, 3))
     for k in range(coords.shape[0]):

@@ -46,7 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..motion import WORLD_FROM_OPENSIM
-from .angmom import StrideMomentum, angular_momentum_cop_shift
+from .angmom import StrideMomentum, angular_momentum_cop_shift, small_rotation
 from .curves import smoothstep
 from .fk import euler_pelvis, full_coordinates, inertial_poses_in_pelvis, poses_in_pelvis
 from .foot import roll, sole_of
@@ -427,9 +427,7 @@ class Stride:
                 pert[:, self.model.coordinate_index(f"{name}_{s}")] += _FD
                 rot1, pos1 = inertial_poses_in_pelvis(self.model, pert)
                 dpos[..., j] = (pos1 - pos0)[:, bodies] / _FD
-                dr = np.einsum("nbij,nbkj->nbik", rot1, rot0)[:, bodies]
-                dth[..., j] = 0.5 * np.stack([dr[..., 2, 1] - dr[..., 1, 2], dr[..., 0, 2] - dr[..., 2, 0],
-                                              dr[..., 1, 0] - dr[..., 0, 1]], -1) / _FD
+                dth[..., j] = small_rotation(np.einsum("nbij,nbkj->nbik", rot1, rot0)[:, bodies]) / _FD
                 dpsi[:, j] = (foot_pitch(self.rp @ poses_in_pelvis(self.model, pert, (body,))[0][:, 0]) - psi0) / _FD
             chain = np.zeros((self.n, npr, nj))
             chain[:, np.arange(nj), np.arange(nj)] = 1.0

@@ -40,11 +40,17 @@ from ..kinematics import states_from_motion
 from ..motion import GroundReaction, Motion
 
 __all__ = ["required_wrench", "split_wrench", "with_ground_reactions", "sole_contacts", "sole_points",
-           "dynamic_cop", "com_height"]
+           "dynamic_cop"]
 
 
 def required_wrench(model, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
     """External force [N] (n, 3) and moment about the world origin [N m] (n, 3) the motion needs (world frame)."""
+    force, moment, _com = _dynamics(model, motion)
+    return force, moment
+
+
+def _dynamics(model, motion: Motion) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`required_wrench` and the whole-body centre of mass [m] (n, 3) from the same pass."""
     m = model.model
     d = mujoco.MjData(m)
     states = states_from_motion(model, motion)
@@ -53,17 +59,19 @@ def required_wrench(model, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
     fb = model.body_id("Full Body")
     force = np.empty((motion.n_frames, 3))
     moment = np.empty((motion.n_frames, 3))
+    com = np.empty((motion.n_frames, 3))
     out = np.zeros(m.nv)
     for k in range(motion.n_frames):
         d.qpos[:], d.qvel[:] = states.qpos[k], states.qvel[k]
         mujoco.mj_forward(m, d)
+        com[k] = d.subtree_com[0]
         d.qacc[:] = states.qacc[k]
         mujoco.mj_rne(m, d, 1, out)
         f, tau_local = out[rv:rv + 3], out[rv + 3:rv + 6]
         origin = d.xpos[fb]
         force[k] = f
         moment[k] = d.xmat[fb].reshape(3, 3) @ tau_local + np.cross(origin, f)
-    return force, moment
+    return force, moment, com
 
 
 def dynamic_cop(force: np.ndarray, moment: np.ndarray, floor_z: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
@@ -116,20 +124,6 @@ def split_wrench(force: np.ndarray, moment: np.ndarray, bodies: tuple[str, ...],
     return tuple(out)
 
 
-def com_height(model, motion: Motion) -> np.ndarray:
-    """[m] (n,) height of the whole-body centre of mass above the floor (z = 0), frame by frame."""
-    m = model.model
-    d = mujoco.MjData(m)
-    states = states_from_motion(model, motion)
-    out = np.empty(motion.n_frames)
-    for k in range(motion.n_frames):
-        d.qpos[:] = states.qpos[k]
-        mujoco.mj_kinematics(m, d)
-        mujoco.mj_comPos(m, d)
-        out[k] = d.subtree_com[0, 2]
-    return out
-
-
 def _calcn_poses(model, motion: Motion, sides: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
     """World position (n, k, 3) [m] and rotation (n, k, 3, 3) of each foot's calcn body, frame by frame."""
     m = model.model
@@ -178,9 +172,9 @@ def with_ground_reactions(model, motion: Motion, sides: tuple[str, ...], weights
     weights: (n, k) load shares; fraction: reference point of each foot along its sole, heel (0) to toe (1),
     scalar or (n, k) (see the module docstring).
     """
-    force, moment = required_wrench(model, motion)
+    force, moment, com = _dynamics(model, motion)
     contacts = sole_points(model, motion, sides, fraction)
     grfs = split_wrench(force, moment, tuple(f"calcn_{s}" for s in sides), np.asarray(weights, float), contacts,
-                        pivot_height=com_height(model, motion), forward=motion.pelvis_rotation[:, :, 0])
+                        pivot_height=com[:, 2], forward=motion.pelvis_rotation[:, :, 0])
     return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
                   motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)

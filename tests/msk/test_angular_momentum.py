@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from msk.model import default_model
-from msk.motions.angmom import StrideMomentum
+from msk.motions.angmom import StrideMomentum, small_rotation
 from msk.motions.fk import inertial_poses_in_pelvis
 from msk.motions.gait import gait_motion_kinematics, stride_solution
 from msk.motions.gait_curves import gait_pattern
@@ -59,9 +59,7 @@ def test_linearisation_matches_finite_differences(stride):
     rot2, pos2 = inertial_poses_in_pelvis(model, pert)
     fd = (sm.evaluate(rot2, pos2, dt)["hdot"] - base["hdot"]) / eps
     bodies = np.arange(1, model.model.nbody)
-    dr = np.einsum("nbij,nbkj->nbik", rot2, rot)
-    dth = 0.5 * np.stack([dr[..., 2, 1] - dr[..., 1, 2], dr[..., 0, 2] - dr[..., 2, 0],
-                          dr[..., 1, 0] - dr[..., 0, 1]], -1) / eps
+    dth = small_rotation(np.einsum("nbij,nbkj->nbik", rot2, rot)) / eps
     lin = sm.linear(base, ((pos2 - pos) / eps)[:, bodies, :, None], dth[:, bodies, :, None], bodies)[..., 0]
     assert np.abs(fd).max() > 1.0
     np.testing.assert_allclose(lin, fd, atol=1e-3 * np.abs(fd).max())
