@@ -213,6 +213,10 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     progress.close()
     summary = msk_summary(result)
     summary["source"] = motion.source or motion.name
+    summary["model"] = {"name": "MyoLeg (myo-sim)", "hip_wraps": model.hip_wraps, "lai2017_glmax_tendons":
+                        model.lai_glmax, "knee_centre": "Rajagopal 2016 (tibia_r_offset)",
+                        "mass_kg": None if scale is None else scale.mass_kg,
+                        "height_m": None if scale is None else scale.height_m}
     time = result.time
     cycle = result.cycle_percent if result.cycle_percent is not None else cycle_percent(time)
 

@@ -93,6 +93,7 @@ def test_main_job_files_agree_with_each_other(trial_run):
                 "liner_peak_time_s", "liner_contact_area_pct_at_peak", "liner_edge_loading_frames",
                 "liner_seconds_per_frame"):
         assert key in summary, key
+    assert summary["model"]["hip_wraps"] and summary["model"]["lai2017_glmax_tendons"]  # the defaults
     hip = read_csv(out / "hip_contact.csv")
     mag = hip.values[:, hip.names.index("hip_r_force_magnitude")]
     assert hip.time.size == summary["n_frames"]
@@ -183,3 +184,17 @@ def test_unreachable_viewer_fails_clearly_before_the_run(tmp_path, reference_dir
     assert main(args) == 2
     assert "no rerun viewer is listening at 127.0.0.1:9" in capsys.readouterr().err
     assert not any(out.iterdir())
+
+
+def test_model_options_reach_the_model_and_the_summary(tmp_path, reference_dir):
+    r = reference_dir / "subject01_walk"
+    out = tmp_path / "out"
+    args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
+            "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
+            "--time-range", "0.6", "0.65", "--out", str(out), "--quiet", "--no-liner", "--no-replay",
+            "--rajagopal-glmax", "--myoleg-paths"]
+    with pytest.warns(UserWarning, match="dropped"):
+        assert main(args) == 0
+    model = json.loads((out / "summary.json").read_text())["model"]
+    assert model["hip_wraps"] is False and model["lai2017_glmax_tendons"] is False
+    assert model["mass_kg"] is None
