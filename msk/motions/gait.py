@@ -7,7 +7,8 @@ pendulum-consistent CoM about a heel-to-toe centre of pressure; textbook vertica
 the same motion started half a cycle later: studying the left leg re-phases the solution instead of solving a
 mirrored problem. The stride length comes out of the kinematics; the period is stride / speed. Frames are
 resampled from the solver grid with periodic cubic splines, so the stride is exactly periodic (coordinates and
-pelvis rotation repeat; the pelvis position advances by the stride).
+pelvis rotation repeat; the pelvis position advances by the stride); the pelvis path keeps its first
+:data:`PELVIS_HARMONICS` stride harmonics (:func:`smooth_drift`).
 """
 
 from __future__ import annotations
