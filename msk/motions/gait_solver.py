@@ -81,6 +81,10 @@ W_CLEAR = 10.0  # [1] missing swing-foot clearance (m)
 CLEARANCE = 0.01  # [m] swing-foot clearance in mid-swing (minimum toe clearance ~1.3 cm, Winter 1992)
 W_RANGE = 1.0  # [m/rad] knee flexion below KNEE_MIN
 KNEE_MIN = np.radians(2.0)  # [rad] MyoLeg's knee range starts at 0 (full extension)
+#: [rad] most ankle dorsiflexion in swing (normal swing: within a few degrees of neutral, Perry ch. 4): the free
+#: ankle correction otherwise buys toe clearance by dorsiflexion, 26 deg in terminal swing at 1.5 m/s, where the
+#: stretched calf's passive force then needs a 13 N m reserve
+ANKLE_SWING_MAX = np.radians(15.0)
 W_REG = 0.05  # [m/rad] size of the corrections (curvature-weighted); this much regularisation makes the
 #: problem well posed: the result no longer depends on tiny perturbations (e.g. MyoLeg's left/right asymmetry)
 OUTER = 1  # outer passes updating the angular-momentum CoP shift
@@ -399,9 +403,19 @@ class Stride:
         return np.concatenate(out) / np.sqrt(self.n)
 
     def range_residual(self, coords: np.ndarray) -> np.ndarray:
-        """Soft joint-range limits (hinge, [rad] * W_RANGE): knee flexion >= KNEE_MIN on the studied leg."""
+        """Soft joint-range limits (hinges, [rad] * W_RANGE) on the studied leg: knee flexion >= KNEE_MIN; ankle
+        dorsiflexion <= ANKLE_SWING_MAX in swing."""
         q = coords[:, self.model.coordinate_index(f"knee_angle_{self.side}")]
-        return W_RANGE * np.maximum(0.0, KNEE_MIN - q) / np.sqrt(self.n)
+        a = coords[:, self.model.coordinate_index(f"ankle_angle_{self.side}")]
+        return W_RANGE * np.concatenate([np.maximum(0.0, KNEE_MIN - q),
+                                         np.maximum(0.0, a - ANKLE_SWING_MAX) * self.swing_mask]) / np.sqrt(self.n)
+
+    @property
+    def swing_mask(self) -> np.ndarray:
+        """(n,) 1 in the studied leg's swing frames, 0 in its stance."""
+        mask = np.ones(self.n)
+        mask[self.stance_frames(self.side)] = 0.0
+        return mask
 
     @property
     def h_weight(self) -> float:
@@ -512,9 +526,13 @@ class Stride:
         dlength = (stride / np.linalg.norm(stride)) @ (-mean2 - mean1)
         q = ev.coords[:, self.model.coordinate_index(f"knee_angle_{self.side}")]
         jk = CORRECTED.index("knee_angle")
-        jrange = np.zeros((self.n, dp[self.side].shape[-1]))
+        jrange = np.zeros((2 * self.n, dp[self.side].shape[-1]))
         active = q < KNEE_MIN
-        jrange[active, jk * (2 * ORDER + 1):(jk + 1) * (2 * ORDER + 1)] = -self.b[self.side][jk][active]
+        jrange[:self.n][active, jk * (2 * ORDER + 1):(jk + 1) * (2 * ORDER + 1)] = -self.b[self.side][jk][active]
+        ja_ = CORRECTED.index("ankle_angle")
+        a = ev.coords[:, self.model.coordinate_index(f"ankle_angle_{self.side}")]
+        active = (a > ANKLE_SWING_MAX) & (self.swing_mask > 0)  # swing: no flat-foot fix, the ankle is its own
+        jrange[self.n:][active, ja_ * (2 * ORDER + 1):(ja_ + 1) * (2 * ORDER + 1)] = self.b[self.side][ja_][active]
         jrange *= W_RANGE / np.sqrt(self.n)
         return np.vstack([jm.reshape(-1, jm.shape[-1]) * aux["w_ds"],
                           (ddrift[:, :2] * W_AXES[None, :2, None]).reshape(-1, ddrift.shape[-1]) * aux["w_pos"],

@@ -152,6 +152,19 @@ def test_gait_swing_foot_clears_the_floor(model, name):
 
 
 @pytest.mark.parametrize("name", ["gait", "gait-fast"])
+def test_gait_swing_ankle_stays_near_neutral(model, name):
+    """Swing: the ankle stays within -20..20 deg (normal: a few degrees around neutral after the toe-off
+    plantarflexion, Perry ch. 4); the solver caps dorsiflexion softly at 15 deg (it once bought toe clearance with
+    26 deg at 1.5 m/s, and the stretched calf then needed a 13 N m reserve)."""
+    from msk.motions.gait_curves import gait_pattern
+
+    motion = _motion(model, name)
+    swing = motion.cycle_percent / 100.0 > gait_pattern(name == "gait-fast").stance + 0.05
+    ankle = np.degrees(motion.coordinate("ankle_angle_r"))[swing]
+    assert -20.0 < ankle.min() and ankle.max() < 20.0, (ankle.min(), ankle.max())
+
+
+@pytest.mark.parametrize("name", ["gait", "gait-fast"])
 def test_gait_is_periodic(model, name):
     motion = _motion(model, name)
     np.testing.assert_allclose(motion.coordinates[-1], motion.coordinates[0], atol=1e-9)
