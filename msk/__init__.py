@@ -1,5 +1,8 @@
 """msk: musculoskeletal side of the hip-contact pipeline (motion -> model -> ID -> SO -> joint reactions)."""
 
+from .dynamics.inverse_dynamics import JointLoads, inverse_dynamics
+from .dynamics.joint_reaction import HipReaction, JointReactions, KneeReaction, joint_reactions, reaction_maps
+from .dynamics.kinematics import States, states_from_motion
 from .errors import (
     InfeasibleFrameError,
     MotionFormatError,
@@ -8,14 +11,10 @@ from .errors import (
     UnknownCoordinateError,
     UnknownNameError,
 )
-from .inverse_dynamics import JointLoads, inverse_dynamics
 from .io.convert import MYOLEG_COORDINATES, MotionWarning, load_opensim_motion, write_opensim_motion
-from .joint_reaction import HipReaction, JointReactions, KneeReaction, joint_reactions, reaction_maps
-from .kinematics import States, states_from_motion
-from .model import ImplantConfig, MskModel, build_model, default_model
+from .model import ImplantConfig, MskModel, SubjectScale, build_model, default_model
 from .motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
 from .motions import BUILTIN_MOTIONS, builtin_motion
-from .scaling import SubjectScale
 
 __all__ = [
     "MskError",
@@ -54,7 +53,8 @@ __all__ = [
 
 #: Names whose modules import the static-optimisation solver (casadi): loaded on first use, so that
 #: ``import msk`` stays light and does not depend on casadi's shared libraries.
-_LAZY = {"simulate": ".pipeline", "SimulationResult": ".pipeline", "build_muscle_problem": ".muscle_problem"}
+_LAZY = {"simulate": ".pipeline", "SimulationResult": ".pipeline",
+         "build_muscle_problem": ".dynamics.muscle_problem"}
 
 
 def __getattr__(name: str):

@@ -198,7 +198,7 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
         check_viewer(args.connect)
     scale = None
     if args.mass is not None:
-        from .scaling import SubjectScale
+        from .model.scaling import SubjectScale
 
         scale = SubjectScale(mass_kg=args.mass, height_m=args.height)
     implant = ImplantConfig(head_radius=args.head_diameter_mm * 5e-4, cup_inclination_deg=args.cup_inclination_deg,

@@ -14,14 +14,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .dynamics.inverse_dynamics import JointLoads, inverse_dynamics
+from .dynamics.joint_reaction import (
+    HipReaction,
+    JointReactions,
+    KneeReaction,
+    ReactionMaps,
+    joint_reactions,
+    reaction_maps,
+)
+from .dynamics.kinematics import States, states_from_motion
+from .dynamics.muscle_problem import MuscleProblem, build_muscle_problem
+from .dynamics.static_opt import MuscleSolution, solve_static_optimization
 from .errors import InfeasibleFrameError
-from .inverse_dynamics import JointLoads, inverse_dynamics
-from .joint_reaction import HipReaction, JointReactions, KneeReaction, ReactionMaps, joint_reactions, reaction_maps
-from .kinematics import States, states_from_motion
 from .model import MskModel, default_model
 from .motion import Motion
-from .muscle_problem import MuscleProblem, build_muscle_problem
-from .static_opt import MuscleSolution, solve_static_optimization
 
 __all__ = ["StageTimings", "SimulationResult", "simulate"]
 
@@ -104,7 +111,7 @@ def simulate(motion: Motion, *, model: MskModel | None = None, side: str = "r", 
     criterion: "activation" (sum of squared activations) or "min_hip_force" (minimise the ``side`` hip force).
     filter_hz: [Hz] low-pass of the kinematics before differentiation (None: no filter).
     reserve_torque: [N m] reserve actuator strength per coordinate; reserve_limit: [N m] bound on each reserve
-        (None: unbounded, so no frame is infeasible) (see :mod:`msk.so_problem`).
+        (None: unbounded, so no frame is infeasible) (see :mod:`msk.dynamics.so_problem`).
     head_radius: [m] for the contact point on the head (default: the model's implant head).
     progress: ``progress(done, total)`` per static-optimisation frame.
     """

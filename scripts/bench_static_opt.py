@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from msk.static_opt import QP_SOLVERS, MuscleProblem, build_static_optimization, solve_static_optimization
+from msk.dynamics.static_opt import QP_SOLVERS, MuscleProblem, build_static_optimization, solve_static_optimization
 
 
 def synthetic_problem(n_frames: int = 201, n_muscle: int = 80, n_coord: int = 18, seed: int = 0):

@@ -36,7 +36,7 @@ import mujoco
 import numpy as np
 
 from msk.model import MskModel, build_model
-from msk.wrapping import _run_child
+from msk.model.wrapping import _run_child
 
 AXES = ("hip_flexion", "hip_adduction", "hip_rotation")
 DEFAULT_OSIM = Path(__file__).resolve().parents[1].parent / "shared/reference/rajagopal2016/Rajagopal2016.osim"
@@ -93,7 +93,7 @@ def myoleg_hip_muscles(model: MskModel, muscles: list[str], poses_deg: list[dict
     lr, gp, bp = m.actuator_lengthrange[ids], m.actuator_gainprm[ids], m.actuator_biasprm[ids]
     fibre_opt = (lr[:, 1] - lr[:, 0]) / (gp[:, 1] - gp[:, 0])
     tendon = lr[:, 0] - gp[:, 0] * fibre_opt
-    root = np.array(m.qpos0[model._coupling()["root_q"]:][:7], dtype=float)
+    root = np.array(m.qpos0[model.coupling.root_q:][:7], dtype=float)
     dense = np.zeros((m.nu, m.nv))
     n = len(poses_deg)
     out = {"arms": np.zeros((n, len(axes), ids.size)), "length": np.zeros((n, ids.size)),
@@ -178,8 +178,8 @@ def knee_report(osim: Path, out=sys.stdout) -> None:
 
 
 def _solve(problem, maps, model, **kw):
-    from msk.joint_reaction import joint_reactions
-    from msk.static_opt import solve_static_optimization
+    from msk.dynamics.joint_reaction import joint_reactions
+    from msk.dynamics.static_opt import solve_static_optimization
 
     sol = solve_static_optimization(problem, **kw)
     hip = joint_reactions(model, maps, np.nan_to_num(sol.forces)).hip_r
@@ -222,7 +222,7 @@ def _opensim_passive_at_frame(r, k: int, model: MskModel, osims: list[Path], out
     pose (both legs: the built-in sit-to-stand is symmetric), for each OpenSim model in ``osims``."""
     import dataclasses
 
-    from msk.static_opt import solve_static_optimization
+    from msk.dynamics.static_opt import solve_static_optimization
 
     P = r.muscle_problem
     cn, mn = P.coordinate_names, P.muscle_names

@@ -1,5 +1,5 @@
 """Hip-flexion moment arms of glmax1-3, psoas and iliacus: MyoLeg as shipped, MyoLeg with the restored wrap cylinders
-(msk.wrapping), and OpenSim 4.6 on the Rajagopal model (``pip install opensim``; run in a child process).
+(msk.model.wrapping), and OpenSim 4.6 on the Rajagopal model (``pip install opensim``; run in a child process).
 
     python scripts/moment_arms_vs_opensim.py                  # table, right side, 0..110 deg by 10
     python scripts/moment_arms_vs_opensim.py --step 5 --side l
@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from msk.model import load_myoleg_spec
-from msk.wrapping import (
+from msk.model.wrapping import (
     _compile,
     add_hip_wrap_surfaces,
     muscle_lengths,

@@ -14,7 +14,7 @@ import mujoco
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from ..kinematics import states_from_motion
+from ..dynamics.kinematics import states_from_motion
 from ..motion import Motion
 
 __all__ = ["angular_momentum_cop_shift", "StrideMomentum", "small_rotation"]
@@ -28,7 +28,8 @@ def angular_momentum_cop_shift(model, u: np.ndarray, coords: np.ndarray, pelvis_
                                world_from_pelvis: np.ndarray, stride: np.ndarray, period: float) -> np.ndarray:
     """[m] (n, 2) world-horizontal CoP shift ``delta`` of a periodic stride sampled on phases ``u`` (uniform,
     [0, 1)); pelvis_position advances by ``stride`` per ``period`` [s]. Evaluated on three cycles (the spline
-    derivatives of :func:`msk.kinematics.states_from_motion` are not periodic at the ends), the middle one kept."""
+    derivatives of :func:`msk.dynamics.kinematics.states_from_motion` are not periodic at the ends), the middle
+    one kept."""
     n = u.size
     phase = np.concatenate([u - 1.0, u, u + 1.0])
     drift = _periodic(u, pelvis_position - np.outer(u, stride))(np.mod(phase, 1.0)) + np.outer(phase, stride)

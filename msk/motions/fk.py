@@ -1,19 +1,19 @@
-"""Forward kinematics of the model's legs relative to the pelvis (MuJoCo, through msk.kinematics' mapping)."""
+"""Forward kinematics of the model's legs relative to the pelvis (MuJoCo, through msk.dynamics.kinematics' mapping)."""
 
 from __future__ import annotations
 
 import mujoco
 import numpy as np
 
-from ..kinematics import pelvis_offset
+from ..dynamics.kinematics import pelvis_offset
 
 __all__ = ["poses_in_pelvis", "inertial_poses_in_pelvis", "euler_pelvis", "full_coordinates"]
 
 
 def full_coordinates(model, named: dict[str, np.ndarray], n: int) -> np.ndarray:
     """(n, 14) coordinates in model order: the given ones by name, the rest at qpos0."""
-    c = model._coupling()
-    coords = np.tile(model.model.qpos0[c["coord_q"]], (n, 1))
+    c = model.coupling
+    coords = np.tile(model.model.qpos0[c.coord_q], (n, 1))
     for name, values in named.items():
         coords[:, model.coordinate_index(name)] = values
     return coords

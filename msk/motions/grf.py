@@ -2,7 +2,7 @@
 
 Total wrench
 ------------
-With the states of :func:`msk.kinematics.states_from_motion`, the rows of ``M(q) qacc + c(q, qvel)`` (MuJoCo's
+With the states of :func:`msk.dynamics.kinematics.states_from_motion`, the rows of ``M(q) qacc + c(q, qvel)`` (MuJoCo's
 recursive Newton-Euler, gravity included, no constraint or passive forces) that belong to the free joint are the
 generalised force the ground must supply: internal joint torques act on joint dofs only. The free joint's rows
 are the force in the world frame and the torque about the ``Full Body`` origin in its own frame; both are
@@ -36,7 +36,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from ..kinematics import states_from_motion
+from ..dynamics.kinematics import states_from_motion
 from ..motion import GroundReaction, Motion
 
 __all__ = ["required_wrench", "split_wrench", "with_ground_reactions", "sole_contacts", "sole_points",
@@ -54,8 +54,8 @@ def _dynamics(model, motion: Motion) -> tuple[np.ndarray, np.ndarray, np.ndarray
     m = model.model
     d = mujoco.MjData(m)
     states = states_from_motion(model, motion)
-    c = model._coupling()
-    rv = c["root_v"]
+    c = model.coupling
+    rv = c.root_v
     fb = model.body_id("Full Body")
     force = np.empty((motion.n_frames, 3))
     moment = np.empty((motion.n_frames, 3))

@@ -11,7 +11,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from ..kinematics import pelvis_offset
+from ..dynamics.kinematics import pelvis_offset
 from ..motion import WORLD_FROM_OPENSIM
 from .fk import poses_in_pelvis
 

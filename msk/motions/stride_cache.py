@@ -1,10 +1,12 @@
 """Solved strides kept on disk, because the gait solver takes 10-25 s and its result is deterministic.
 
-A solved stride depends only on the skeleton (the model's subject scale; muscles, wraps and implant sites play no
-part), the gait pattern and the solver's code. Its key hashes exactly those: the pattern name, the scale, the
-myo-sim version and the source text of :mod:`msk.motions`, :mod:`msk.model`, :mod:`msk.scaling` and
-:mod:`msk.kinematics`. Any change to that code gives a new key, so a stale file is never used: the stride is solved
-again (and cached).
+A solved stride depends only on the skeleton (bodies, their masses and inertias, joints, the knee coupling and
+gravity; muscles, wraps and implant sites play no part), the gait pattern and the solver's code. Its key hashes
+exactly those: the pattern name, the subject scale, the myo-sim and MuJoCo versions, the compiled skeleton's arrays
+(:func:`skeleton_digest`) and the source text of :mod:`msk.motions`, :mod:`msk.motion` and
+:mod:`msk.dynamics.kinematics`. Any change to the skeleton or that code gives a new key, so a stale file is never
+used: the stride is solved again (and cached). Moving or editing model-composition code that leaves the skeleton
+as it was keeps the key.
 
 Where: the project ships the generic model's strides in ``assets/strides/`` (regenerate with
 ``python scripts/write_stride_assets.py``; a test fails while they are out of date), and solutions for other
@@ -27,18 +29,40 @@ import numpy as np
 from ..io.atomic import atomic_path
 from .gait_solver import StrideSolution
 
-__all__ = ["stride_key", "shipped_dir", "user_cache_dir", "save_stride", "load_stride", "cached_stride"]
+__all__ = ["stride_key", "skeleton_digest", "shipped_dir", "user_cache_dir", "save_stride", "load_stride",
+           "cached_stride"]
 
 _PKG = Path(__file__).resolve().parents[1]
-_SOURCES = sorted((_PKG / "motions").glob("*.py")) + [_PKG / "model.py", _PKG / "scaling.py", _PKG / "kinematics.py"]
+_SOURCES = sorted((_PKG / "motions").glob("*.py")) + [_PKG / "dynamics" / "kinematics.py", _PKG / "motion.py"]
+#: MjModel arrays that define the skeleton the stride is solved on (tree, geometry of joints, mass properties,
+#: the knee coupling); names of bodies and joints are hashed too, in order.
+_SKELETON_ARRAYS = ("body_parentid", "body_pos", "body_quat", "body_ipos", "body_iquat", "body_mass",
+                    "body_inertia", "jnt_type", "jnt_bodyid", "jnt_pos", "jnt_axis", "jnt_range", "qpos0",
+                    "eq_type", "eq_obj1id", "eq_obj2id", "eq_data")
+
+
+def skeleton_digest(m) -> bytes:
+    """SHA-256 of the skeleton of compiled model ``m`` (:data:`_SKELETON_ARRAYS`, body and joint names, gravity)."""
+    import mujoco
+
+    h = hashlib.sha256()
+    for name in _SKELETON_ARRAYS:
+        a = np.ascontiguousarray(getattr(m, name))
+        h.update(name.encode() + str(a.dtype).encode() + str(a.shape).encode() + a.tobytes())
+    h.update(np.ascontiguousarray(m.opt.gravity).tobytes())
+    for objtype, count in ((mujoco.mjtObj.mjOBJ_BODY, m.nbody), (mujoco.mjtObj.mjOBJ_JOINT, m.njnt)):
+        h.update("|".join(mujoco.mj_id2name(m, objtype, i) or "" for i in range(count)).encode())
+    return h.digest()
 
 
 def stride_key(model, pattern) -> str:
     """Hex digest identifying the stride of ``pattern`` on ``model``'s skeleton with the current code."""
     h = hashlib.sha256()
-    h.update(f"{pattern.name}|{model.scale!r}|myo-sim {importlib.metadata.version('myo-sim')}".encode())
+    versions = f"myo-sim {importlib.metadata.version('myo-sim')}|mujoco {importlib.metadata.version('mujoco')}"
+    h.update(f"{pattern.name}|{model.scale!r}|{versions}".encode())
+    h.update(skeleton_digest(model.model))
     for path in _SOURCES:
-        h.update(path.name.encode() + b"\0" + path.read_bytes())
+        h.update(path.relative_to(_PKG).as_posix().encode() + b"\0" + path.read_bytes())
     return h.hexdigest()[:20]
 
 

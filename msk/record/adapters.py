@@ -2,8 +2,8 @@
 
 Duck-typed on the attributes they read (listed per function), so recording never imports a stage:
 
-* hip reaction (``msk.joint_reaction.HipReaction``): ``force_world`` [N] (n, 3), ``body_weight`` [N];
-* muscle solution (``msk.static_opt.MuscleSolution``): ``coordinate_names``, ``reserves`` (n, k) [N m or N];
+* hip reaction (``msk.dynamics.joint_reaction.HipReaction``): ``force_world`` [N] (n, 3), ``body_weight`` [N];
+* muscle solution (``msk.dynamics.static_opt.MuscleSolution``): ``coordinate_names``, ``reserves`` (n, k) [N m or N];
 * contact history (``contact.series.ContactSeries``): ``pressure`` (n, springs) [Pa], ``peak_pressure``,
   ``mean_pressure`` [Pa], ``contact_fraction`` (0..1), ``residual``; with the bearing mesh (vertices, faces)
   and the mask ``bearing`` of faces that carry springs (``contact.liner.Liner.bearing``; all faces if None).

@@ -22,7 +22,7 @@ def stride():
 def test_angular_momentum_agrees_with_mujoco(stride):
     """Our sum over the bodies (pelvis-frame poses, periodic differences) against MuJoCo's subtree_angmom of the
     world body on the same stride (spline velocities): two methods, within 1 % of the range."""
-    from msk.kinematics import states_from_motion
+    from msk.dynamics.kinematics import states_from_motion
 
     model, sol = stride
     n = sol.u.size

@@ -10,9 +10,9 @@ import pytest
 
 from contact.placement import cup_axis_in_pelvis as contact_cup_axis
 from contact.placement import pelvis_from_liner
-from msk.frames import bergmann_from_femur, head_contact_point, lateral_sign
 from msk.model import ImplantConfig, build_model
 from msk.model import cup_axis_in_pelvis as model_cup_axis
+from msk.model.frames import bergmann_from_femur, head_contact_point, lateral_sign
 
 # femur body frame (MyoLeg = OpenSim): x anterior, y superior, z right
 ANTERIOR, SUPERIOR, RIGHT = np.eye(3)

@@ -36,7 +36,7 @@ def _mujoco_arms(model, muscles) -> np.ndarray:
     d = mujoco.MjData(m)
     ids = [model.muscle_id(n) for n in muscles]
     dofs = [m.jnt_dofadr[model.joint_id(a)] for a in AXES]
-    root_q = model._coupling()["root_q"]
+    root_q = model.coupling.root_q
     dense = np.zeros((m.nu, m.nv))
     out = np.zeros((len(POSES), 3, len(ids)))
     for k, pose in enumerate(POSES):

@@ -6,8 +6,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from msk.inverse_dynamics import inverse_dynamics
-from msk.kinematics import States
+from msk.dynamics.inverse_dynamics import inverse_dynamics
+from msk.dynamics.kinematics import States
 from msk.model import default_model, model_from_xml
 from msk.motion import GroundReaction
 
@@ -105,11 +105,11 @@ def test_reduced_forces_do_virtual_work_of_full_forces(mm):
     v = rng.normal(size=20)
     g = mm.coupling_matrix(st.coordinates)[0]
     d = mujoco.MjData(mm.analysis_model)
-    from msk.inverse_dynamics import set_analysis_state
+    from msk.dynamics.inverse_dynamics import set_analysis_state
 
     set_analysis_state(mm, d, st, 0)
     mujoco.mj_inverse(mm.analysis_model, d)
-    full = d.qfrc_inverse[mm.analysis_index()["dof"]]
+    full = d.qfrc_inverse[mm.analysis.dof]
     assert loads.generalized_force[0] @ v == pytest.approx(full @ (g @ v), rel=1e-12)
 
 

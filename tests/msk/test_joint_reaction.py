@@ -6,10 +6,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from msk.frames import bergmann_from_femur, head_contact_point
-from msk.joint_reaction import joint_reactions, reaction_maps
-from msk.kinematics import States
-from msk.model import _subtree, default_model, model_from_xml
+from msk.dynamics.joint_reaction import joint_reactions, reaction_maps
+from msk.dynamics.kinematics import States
+from msk.model import default_model, model_from_xml, subtree_mask
+from msk.model.frames import bergmann_from_femur, head_contact_point
 from msk.motion import GroundReaction
 
 PENDULUM_MUSCLE = """
@@ -50,7 +50,7 @@ def _states_one(mm, qpos, qvel=None, qacc=None):
     nv = mm.model.nv
     qvel = np.zeros(nv) if qvel is None else qvel
     qacc = np.zeros(nv) if qacc is None else qacc
-    coords = qpos[mm._coupling()["coord_q"]][None]
+    coords = qpos[mm.coupling.coord_q][None]
     return States(np.zeros(1), qpos[None], qvel[None], qacc[None], coords, np.zeros_like(coords),
                   np.zeros_like(coords), qvel[None, :6], qacc[None, :6], mm.coordinate_names)
 
@@ -123,8 +123,8 @@ def test_slides_equal_newton_euler(mm, gait_like, joint):
 
 def test_newton_euler_inertial_sum_matches_mujoco_cfrc_int(mm, gait_like):
     """sum m (a - g) over the tibia subtree == MuJoCo's RNE interaction force on the tibia (no external loads)."""
-    from msk.inverse_dynamics import set_analysis_state
-    from msk.joint_reaction import _subtree_inertial_force
+    from msk.dynamics.inverse_dynamics import set_analysis_state
+    from msk.dynamics.joint_reaction import _subtree_inertial_force
 
     st, _, _ = gait_like
     m = mm.analysis_model
@@ -135,7 +135,7 @@ def test_newton_euler_inertial_sum_matches_mujoco_cfrc_int(mm, gait_like):
         mujoco.mj_rnePostConstraint(m, d)
         for body in ("tibia_r", "femur_l"):
             b = m.body(body).id
-            mine = _subtree_inertial_force(m, d, _subtree(m, b))
+            mine = _subtree_inertial_force(m, d, subtree_mask(m, b))
             np.testing.assert_allclose(mine, d.cfrc_int[b, 3:], rtol=1e-10, atol=1e-9)
 
 

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
+from msk.dynamics.kinematics import is_periodic, states_from_motion
 from msk.errors import UnknownCoordinateError
-from msk.kinematics import is_periodic, states_from_motion
 from msk.model import default_model
 from msk.motion import Motion
 

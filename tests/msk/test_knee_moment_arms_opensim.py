@@ -33,7 +33,7 @@ def _mujoco_arms(model, muscles) -> np.ndarray:
     m = model.model
     d = mujoco.MjData(m)
     ids = [model.muscle_id(n) for n in muscles]
-    root_q = model._coupling()["root_q"]
+    root_q = model.coupling.root_q
     i = model.coordinate_index("knee_angle_r")
 
     def lengths(coords):

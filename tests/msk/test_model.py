@@ -89,14 +89,14 @@ def test_pickle_round_trip(mm):
 
 def test_analysis_model_matches_base(mm):
     """Slides at zero and armature removed change neither geometry, mass nor muscle paths."""
-    a, idx = mm.analysis_model, mm.analysis_index()
+    a, idx = mm.analysis_model, mm.analysis
     assert a.nv == mm.model.nv + 8 and a.nu == mm.model.nu
     assert a.body_subtreemass[0] == pytest.approx(mm.mass, rel=1e-12)
     rng = np.random.default_rng(3)
     q = mm.full_qpos(mm.model.qpos0[:7][None], _random_coords(mm, rng, 1))[0]
     d, da = mujoco.MjData(mm.model), mujoco.MjData(a)
     d.qpos[:] = q
-    da.qpos[idx["qpos"]] = q
+    da.qpos[idx.qpos] = q
     mujoco.mj_forward(mm.model, d)
     mujoco.mj_forward(a, da)
     np.testing.assert_allclose(da.actuator_length, d.actuator_length, atol=1e-14)

@@ -70,7 +70,7 @@ def test_only_the_glmax_length_ranges_move_and_by_the_shift(rajagopal_glmax):
 
 
 def test_the_shift_scales_with_the_subject_and_survives_pickling():
-    from msk.scaling import SubjectScale
+    from msk.model.scaling import SubjectScale
 
     s = SubjectScale(mass_kg=90.0, height_m=1.90)
     tall, tall_raj = build_model(scale=s), build_model(scale=s, lai_glmax=False)

@@ -1,4 +1,4 @@
-"""Restored hip wrapping in the composed model (msk.wrapping via build_model): OpenSim's deep-flexion moment arm,
+"""Restored hip wrapping in the composed model (msk.model.wrapping via build_model): OpenSim's deep-flexion moment arm,
 glmax paths unchanged in extension, FD moment arms, pickling."""
 
 from __future__ import annotations

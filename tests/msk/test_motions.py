@@ -27,7 +27,7 @@ def _motion(model, name, side="r"):
 
 
 def _states(model, motion):
-    from msk.kinematics import states_from_motion
+    from msk.dynamics.kinematics import states_from_motion
 
     return states_from_motion(model, motion)
 
@@ -41,8 +41,8 @@ def test_unknown_name_lists_valid_ones():
 
 @pytest.mark.parametrize("name", BUILTIN_MOTIONS)
 def test_ground_reactions_balance_the_dynamics(model, name):
-    """Residual of inverse dynamics (msk.inverse_dynamics, mj_applyFT path) is round-off: < 1e-6 body weight."""
-    from msk.inverse_dynamics import inverse_dynamics
+    """Residual of inverse dynamics (msk.dynamics.inverse_dynamics, mj_applyFT) is round-off: < 1e-6 body weight."""
+    from msk.dynamics.inverse_dynamics import inverse_dynamics
 
     motion = _motion(model, name)
     assert motion.n_frames == 201
@@ -237,7 +237,7 @@ def test_gait_vertical_grf_humps_match_real_trial(model, reference_dir):
 def test_sit_to_stand_hip_extensor_moment_peaks_early(model):
     """Leaning forward over the feet, the hip extensors hold the trunk: the net hip moment is extensor (negative
     about hip_flexion) and its magnitude peaks in the first third of the rise (near seat-off)."""
-    from msk.inverse_dynamics import inverse_dynamics
+    from msk.dynamics.inverse_dynamics import inverse_dynamics
 
     motion = _motion(model, "sit-to-stand")
     loads = inverse_dynamics(model, _states(model, motion), motion.ground_reactions)
@@ -249,7 +249,7 @@ def test_sit_to_stand_hip_extensor_moment_peaks_early(model):
 
 def test_gait_hip_moment_extensor_then_flexor(model):
     """Walking: hip extensor moment in loading response (0-20 %), flexor moment in late stance (40-60 %)."""
-    from msk.inverse_dynamics import inverse_dynamics
+    from msk.dynamics.inverse_dynamics import inverse_dynamics
 
     motion = _motion(model, "gait")
     loads = inverse_dynamics(model, _states(model, motion), motion.ground_reactions)
@@ -298,7 +298,7 @@ def test_frame_count_only_resamples(model):
 
 @pytest.fixture(scope="module")
 def slow_walk(model):
-    from msk.inverse_dynamics import inverse_dynamics
+    from msk.dynamics.inverse_dynamics import inverse_dynamics
     from msk.pipeline import simulate
 
     motion = _motion(model, "gait")

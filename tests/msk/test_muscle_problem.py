@@ -6,10 +6,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from msk.inverse_dynamics import inverse_dynamics
-from msk.kinematics import States
+from msk.dynamics.inverse_dynamics import inverse_dynamics
+from msk.dynamics.kinematics import States
+from msk.dynamics.muscle_problem import build_muscle_problem
 from msk.model import default_model
-from msk.muscle_problem import build_muscle_problem
 
 
 @pytest.fixture(scope="module")

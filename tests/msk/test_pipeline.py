@@ -8,9 +8,9 @@ import mujoco
 import numpy as np
 import pytest
 
+from msk.dynamics.inverse_dynamics import inverse_dynamics
+from msk.dynamics.kinematics import states_from_motion
 from msk.errors import InfeasibleFrameError
-from msk.inverse_dynamics import inverse_dynamics
-from msk.kinematics import states_from_motion
 from msk.model import default_model
 from msk.motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
 from msk.pipeline import simulate
@@ -94,7 +94,7 @@ def test_min_hip_force_beats_activation_criterion_on_its_objective(mm, run):
     ref = simulate(sub, model=mm)
     assert low.failed_frames == ()
 
-    def objective(r):  # msk.so_problem defaults: hip_force_scale 1000 N, activation weight 1e-2, reserves u^2
+    def objective(r):  # msk.dynamics.so_problem defaults: hip_force_scale 1000 N, activation weight 1e-2, reserves u^2
         a = r.muscle_solution.activations
         return ((r.hip.magnitude / 1000.0) ** 2 + 1e-2 * (a**2).sum(axis=1)
                 + (r.muscle_solution.reserves**2).sum(axis=1))

@@ -6,11 +6,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from msk.inverse_dynamics import inverse_dynamics
-from msk.kinematics import States
+from msk.dynamics.inverse_dynamics import inverse_dynamics
+from msk.dynamics.kinematics import States
+from msk.dynamics.muscle_problem import build_muscle_problem
 from msk.model import build_model, default_model
-from msk.muscle_problem import build_muscle_problem
-from msk.scaling import SubjectScale
+from msk.model.scaling import SubjectScale
 
 SCALE = SubjectScale(mass_kg=90.0, height_m=1.87)  # s = 1.1
 

@@ -8,14 +8,14 @@ import mujoco
 import numpy as np
 import pytest
 
-from msk.errors import InfeasibleFrameError
-from msk.static_opt import (
+from msk.dynamics.static_opt import (
     MuscleProblem,
     MuscleProblemError,
     SolverStatus,
     build_static_optimization,
     solve_static_optimization,
 )
+from msk.errors import InfeasibleFrameError
 
 # One hinge about y; "front" and "back" tendons run from world sites above / below the hinge to the link, so
 # they are antagonists. m1 and m2 share the front tendon (identical moment arm), different F0.
@@ -338,9 +338,9 @@ def test_option_validation():
 
 
 def test_module_exports_resolve():
-    import msk.so_problem
-    import msk.static_opt
+    import msk.dynamics.so_problem
+    import msk.dynamics.static_opt
 
-    for mod in (msk.static_opt, msk.so_problem):
+    for mod in (msk.dynamics.static_opt, msk.dynamics.so_problem):
         for name in mod.__all__:
             assert getattr(mod, name) is not None, f"{mod.__name__}.{name}"

@@ -1,5 +1,5 @@
-"""Oracles for the restored hip wrap surfaces (msk.wrapping): OpenSim's geometry and path lengths, finite differences
-against MuJoCo's moment arms, mirror symmetry, continuity, and the untouched muscle length ranges."""
+"""Oracles for the restored hip wrap surfaces (msk.model.wrapping): OpenSim's geometry and path lengths, finite
+differences against MuJoCo's moment arms, mirror symmetry, continuity, and the untouched muscle length ranges."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from msk.model import load_myoleg_spec
-from msk.wrapping import (
+from msk.model.wrapping import (
     HIP_WRAPS,
     _compile,
     _path_entries,

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["bergmann_from_femur", "lateral_sign", "head_contact_point", "HEAD_RADIUS_DEFAULT"]
+__all__ = ["bergmann_from_femur", "lateral_sign", "head_contact_point", "cup_axis_in_pelvis", "HEAD_RADIUS_DEFAULT"]
 
 #: [m] femoral head radius used for the contact point when not given (28 mm implant head).
 HEAD_RADIUS_DEFAULT = 0.014
@@ -48,3 +48,19 @@ def head_contact_point(force_on_head: np.ndarray, radius: float = HEAD_RADIUS_DE
     norm = np.linalg.norm(f, axis=1, keepdims=True)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(norm > 0, -radius * f / norm, np.nan)
+
+
+def cup_axis_in_pelvis(inclination_deg: float, anteversion_deg: float, side: str) -> np.ndarray:
+    """Unit acetabular (cup) axis, out of the opening, in the pelvis frame (x anterior, y superior, z right).
+
+    Murray's (1993) radiographic definitions: anteversion RA is the angle between the axis and the coronal plane
+    (a_x = sin RA); inclination RI is the angle between the longitudinal (inferior) axis and the axis projected on
+    the coronal plane. Right hip: a = (sin RA, -cos RA cos RI, cos RA sin RI); the left hip is mirrored in z.
+    The contact package has its own copy (``contact.cup_axis_in_pelvis``, which imports nothing of msk); a test
+    checks that the two agree.
+    """
+    for name, v, lo in (("inclination", inclination_deg, 0.0), ("anteversion", anteversion_deg, -90.0)):
+        if not (np.isfinite(v) and lo <= v <= 90.0):
+            raise ValueError(f"cup {name} must lie in [{lo:g}, 90] deg, got {v!r}")
+    ri, ra = np.radians(inclination_deg), np.radians(anteversion_deg)
+    return np.array([np.sin(ra), -np.cos(ra) * np.cos(ri), lateral_sign(side) * np.cos(ra) * np.sin(ri)])

@@ -22,9 +22,9 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ..model import ROOT_BODY, MskModel
+from ..motion import GroundReaction
 from .kinematics import States
-from .model import ROOT_BODY, MskModel
-from .motion import GroundReaction
 
 __all__ = ["JointLoads", "inverse_dynamics", "set_analysis_state", "ground_reaction_qfrc"]
 
@@ -60,13 +60,13 @@ class JointLoads:
 
 def set_analysis_state(model: MskModel, data: mujoco.MjData, states: States, k: int) -> None:
     """Write frame ``k`` of ``states`` into ``data`` of the analysis model (slides at zero)."""
-    idx = model.analysis_index()
+    idx = model.analysis
     data.qpos[:] = model.analysis_model.qpos0
     data.qvel[:] = 0.0
     data.qacc[:] = 0.0
-    data.qpos[idx["qpos"]] = states.qpos[k]
-    data.qvel[idx["dof"]] = states.qvel[k]
-    data.qacc[idx["dof"]] = states.qacc[k]
+    data.qpos[idx.qpos] = states.qpos[k]
+    data.qvel[idx.dof] = states.qvel[k]
+    data.qacc[idx.dof] = states.qacc[k]
 
 
 def ground_reaction_qfrc(model: MskModel, data: mujoco.MjData, grfs: tuple[GroundReaction, ...], k: int) -> np.ndarray:
@@ -87,7 +87,7 @@ def inverse_dynamics(model: MskModel, states: States, ground_reactions: tuple[Gr
             raise ValueError(f"ground reaction on {g.body} has {g.n_frames} frames, states have {states.n_frames}")
     m = model.analysis_model
     d = mujoco.MjData(m)
-    idx = model.analysis_index()
+    idx = model.analysis
     n = states.n_frames
     g_mat = model.coupling_matrix(states.coordinates)
     tau = np.zeros((n, len(model.dof_names)))
@@ -97,7 +97,7 @@ def inverse_dynamics(model: MskModel, states: States, ground_reactions: tuple[Gr
         set_analysis_state(model, d, states, k)
         mujoco.mj_inverse(m, d)
         need = d.qfrc_inverse - ground_reaction_qfrc(model, d, ground_reactions, k)
-        tau[k] = g_mat[k].T @ need[idx["dof"]]
+        tau[k] = g_mat[k].T @ need[idx.dof]
         world_from_fb = d.xmat[fb].reshape(3, 3)
         res_f[k] = tau[k, :3]
         res_m[k] = world_from_fb @ tau[k, 3:6]

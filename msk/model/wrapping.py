@@ -178,7 +178,7 @@ def add_hip_wrap_surfaces(spec: mujoco.MjSpec, *, sides: tuple[str, ...] = ("r",
     Keeps every muscle's original length range: the unmodified spec is compiled first, its ``actuator_lengthrange``
     is written into each actuator's ``lengthrange`` and the compiler's length-range computation is switched off
     (``spec.compiler.LRopt.mode = mjLRMODE_NONE``), so later compiles of this spec never recompute it.
-    Call it before :func:`msk.scaling.scale_spec` (which then scales the new geoms, sites and kept length ranges).
+    Call it before :func:`msk.model.scaling.scale_spec` (which then scales the new geoms, sites and kept length ranges).
     Raises ValueError for an unknown side or muscle or a second call on the same spec, KeyError naming a missing
     MyoLeg body, site or tendon.
     """
@@ -345,7 +345,7 @@ def opensim_moment_arms(osim_path: Path, muscles: list[str], coordinate: str, an
     cmd = [sys.executable, "-c", _OPENSIM_CHILD, str(osim_path), coordinate, ",".join(muscles),
            ",".join(f"{a:.12g}" for a in np.atleast_1d(angles_deg)), json.dumps(dict(fixed_deg or {}))]
     out = _run_child(cmd, None, timeout)
-    return {"version": out["version"], "command": ["python", "-c", "<msk.wrapping._OPENSIM_CHILD>", *cmd[3:]],
+    return {"version": out["version"], "command": ["python", "-c", "<msk.model.wrapping._OPENSIM_CHILD>", *cmd[3:]],
             "moment_arm": {k: np.array(v) for k, v in out["moment_arm"].items()},
             "length": {k: np.array(v) for k, v in out["length"].items()}}
 

@@ -1,6 +1,6 @@
 """Static optimisation: muscle activations, forces and reserve torques per frame (casadi; one QP per frame).
 
-The problem (:class:`MuscleProblem`, :func:`build_static_optimization`) lives in :mod:`msk.so_problem` and is
+The problem (:class:`MuscleProblem`, :func:`build_static_optimization`) lives in :mod:`msk.dynamics.so_problem` and is
 re-exported here. One casadi solver is built per call with the per-frame data as inputs, then called frame by
 frame, warm-started from the previous frame where the plugin uses it. Every frame gets a :class:`SolverStatus`;
 a failed or infeasible frame keeps NaN in its rows (never zeros) and its index is reported
@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from .errors import InfeasibleFrameError
+from ..errors import InfeasibleFrameError
 from .so_problem import CRITERIA, MuscleProblem, MuscleProblemError, StaticOptimizationQP, build_static_optimization
 
 __all__ = [
@@ -222,7 +222,7 @@ def solve_static_optimization(problem: MuscleProblem, *, criterion: str = "activ
                               progress: Callable[[int, int], None] | None = None) -> MuscleSolution:
     """Static optimisation of every frame of ``problem``.
 
-    criterion, weights, reserve_*, hip_*: see :func:`msk.so_problem.build_static_optimization`.
+    criterion, weights, reserve_*, hip_*: see :func:`msk.dynamics.so_problem.build_static_optimization`.
     solver: a key of :data:`QP_SOLVERS` or "ipopt"; default "daqp" for "activation", "ipopt" for "min_hip_force".
     warm_start: pass the previous solved frame's primal/dual solution as the initial guess.
     reserve_threshold: [N m], a solved frame with some |reserve| above it is OPTIMAL_WITH_RESERVES.

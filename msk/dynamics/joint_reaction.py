@@ -25,12 +25,12 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .frames import HEAD_RADIUS_DEFAULT, bergmann_from_femur, head_contact_point, lateral_sign
+from ..model import PELVIS_BODY, MskModel, subtree_mask
+from ..model.frames import HEAD_RADIUS_DEFAULT, bergmann_from_femur, head_contact_point, lateral_sign
+from ..model.muscle_paths import muscle_lengths_jacobian
+from ..motion import GroundReaction
 from .inverse_dynamics import ground_reaction_qfrc, set_analysis_state
 from .kinematics import States
-from .model import PELVIS_BODY, MskModel, _subtree
-from .motion import GroundReaction
-from .muscle_paths import muscle_lengths_jacobian
 
 __all__ = ["ReactionMap", "ReactionMaps", "HipReaction", "KneeReaction", "JointReactions", "reaction_maps",
            "joint_reactions", "muscle_subtree_directions"]
@@ -136,13 +136,13 @@ def reaction_maps(model: MskModel, states: States, ground_reactions: tuple[Groun
         raise ValueError(f"method must be 'slides' or 'newton_euler', got {method!r}")
     m = model.analysis_model
     d = mujoco.MjData(m)
-    idx = model.analysis_index()
+    idx = model.analysis
     n, nm = states.n_frames, m.nu
-    child = dict(idx["reaction_body"])
+    child = dict(idx.reaction_body)
     joints = tuple(j for j in ("hip_r", "hip_l", "knee_r", "knee_l")
                    if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, child[j]) >= 0)
     cid = {j: model.body_id(child[j], analysis=True) for j in joints}
-    masks = {j: _subtree(m, cid[j]) for j in joints}
+    masks = {j: subtree_mask(m, cid[j]) for j in joints}
     pelvis = model.body_id(PELVIS_BODY, analysis=True)
     A = {j: np.zeros((n, 3, nm)) for j in joints}
     b = {j: np.zeros((n, 3)) for j in joints}
@@ -160,9 +160,9 @@ def reaction_maps(model: MskModel, states: States, ground_reactions: tuple[Groun
         for j in joints:
             world_from_child = d.xmat[cid[j]].reshape(3, 3)
             rot[j][k] = world_from_child
-            if slides and j in idx["reaction"]:
-                dofs = idx["reaction"][j]
-                world_from_slides = np.linalg.inv(d.xaxis[idx["reaction_joints"][j]])
+            if slides and j in idx.reaction:
+                dofs = idx.reaction[j]
+                world_from_slides = np.linalg.inv(d.xaxis[idx.reaction_joints[j]])
                 child_from_slides = world_from_child.T @ world_from_slides
                 A[j][k] = child_from_slides @ dldq[:, dofs].T
                 b[j][k] = child_from_slides @ qfrc[dofs]
@@ -181,7 +181,7 @@ class HipReaction:
     """Force of the pelvis (cup) ON THE FEMORAL HEAD, per frame. Forces [N], shape (n, 3).
 
     force_femur: femur body frame; force_pelvis: pelvis frame; force_world: world; force_bergmann: Bergmann /
-    OrthoLoad frame (see :mod:`msk.frames`; left mirrored). contact_point_*: [m] (n, 3), where the line of action
+    OrthoLoad frame (see :mod:`msk.model.frames`; left mirrored). contact_point_*: [m] (n, 3), where the line of action
     meets the head surface (radius ``head_radius``), relative to the head centre. body_weight: [N].
     """
 

@@ -3,7 +3,7 @@
 :func:`build_model` returns an :class:`MskModel`: the compiled MuJoCo model, checked name look-ups, the
 independent coordinates and MyoLeg's knee coupling (dependent knee/patella dofs are polynomials of the knee
 angle, held by joint equality constraints), and a second *analysis* model used by inverse dynamics and joint
-reactions (see :mod:`msk.joint_reaction`): the same model with three virtual slide joints appended after the
+reactions (see :mod:`msk.dynamics.joint_reaction`): the same model with three virtual slide joints appended after the
 hip hinges of each femur (femur-frame axes, at the hip centre, zero displacement), one virtual slide on each
 tibia (normal to its two dependent knee translations), dof armature removed (a simulation stabiliser, not
 anatomy) and constraints, springs and dampers disabled (``opt.disableflags``).
@@ -18,15 +18,18 @@ from __future__ import annotations
 import contextlib
 import functools
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from types import MappingProxyType
 
 import mujoco
 import numpy as np
 
-from .errors import UnknownCoordinateError, UnknownNameError
+from ..errors import UnknownCoordinateError, UnknownNameError
+from .frames import cup_axis_in_pelvis
 
 __all__ = ["load_myoleg_spec", "build_model", "model_from_xml", "default_model", "MskModel", "ImplantConfig",
-           "cup_axis_in_pelvis", "ROOT_DOF_NAMES", "SIDES"]
+           "KneeCoupling", "AnalysisIndex", "knee_coupling", "analysis_index", "subtree_mask", "ROOT_DOF_NAMES",
+           "SIDES", "ROOT_BODY", "PELVIS_BODY", "LAI2017_GLMAX_SLACK_SHIFT"]
 
 MYOLEG_NAME = "myolegs"
 ROOT_JOINT = "root"
@@ -98,14 +101,6 @@ class ImplantConfig:
         for name, lo in (("cup_inclination_deg", 0.0), ("cup_anteversion_deg", -90.0)):
             if not (np.isfinite(getattr(self, name)) and lo <= getattr(self, name) <= 90.0):
                 raise ValueError(f"{name} {getattr(self, name)!r} is outside [{lo:g}, 90] degrees")
-
-
-def cup_axis_in_pelvis(inclination_deg: float, anteversion_deg: float, side: str) -> np.ndarray:
-    """Unit cup axis (out of the opening) in the pelvis frame (x anterior, y superior, z right), radiographic
-    (Murray 1993). One definition for both packages: :func:`contact.placement.cup_axis_in_pelvis`."""
-    from contact.placement import cup_axis_in_pelvis as axis
-
-    return axis(inclination_deg, anteversion_deg, side)
 
 
 def _add_implant_sites(spec: mujoco.MjSpec, implant: ImplantConfig) -> None:
@@ -238,10 +233,11 @@ class MskModel:
     implant: ImplantConfig
     coordinate_names: tuple[str, ...]
     muscle_names: tuple[str, ...]
+    coupling: KneeCoupling
+    analysis: AnalysisIndex
     xml: str | None = None
     hip_wraps: bool = False
     lai_glmax: bool = False
-    _cache: dict = field(default_factory=dict, repr=False)
 
     def __reduce__(self):
         return (_rebuild, (self.scale, self.implant, self.xml, self.hip_wraps, self.lai_glmax))
@@ -297,48 +293,20 @@ class MskModel:
         """Names of the independent dofs (20 for MyoLeg): the six root dofs then the coordinates."""
         return ROOT_DOF_NAMES + self.coordinate_names
 
-    def _coupling(self) -> dict:
-        if "coupling" in self._cache:
-            return self._cache["coupling"]
-        m = self.model
-        dep_q, dep_v, indep_col, coef, y0, x0, names = [], [], [], [], [], [], []
-        for e in range(m.neq):
-            if m.eq_type[e] != mujoco.mjtEq.mjEQ_JOINT or m.eq_obj2id[e] < 0:
-                continue
-            jd, ji = int(m.eq_obj1id[e]), int(m.eq_obj2id[e])
-            ind_name = m.joint(ji).name
-            names.append(m.joint(jd).name)
-            dep_q.append(m.jnt_qposadr[jd])
-            dep_v.append(m.jnt_dofadr[jd])
-            indep_col.append(6 + self.coordinate_index(ind_name))
-            coef.append(np.array(m.eq_data[e, :5], dtype=float))
-            y0.append(m.qpos0[m.jnt_qposadr[jd]])
-            x0.append(m.qpos0[m.jnt_qposadr[ji]])
-        coord_j = [self.joint_id(n) for n in self.coordinate_names]
-        c = dict(dep_q=np.array(dep_q, dtype=int), dep_v=np.array(dep_v, dtype=int),
-                 indep_col=np.array(indep_col, dtype=int), coef=np.array(coef, dtype=float).reshape(-1, 5),
-                 y0=np.array(y0, dtype=float), x0=np.array(x0, dtype=float), dep_names=tuple(names),
-                 coord_q=np.array([m.jnt_qposadr[j] for j in coord_j], dtype=int),
-                 coord_v=np.array([m.jnt_dofadr[j] for j in coord_j], dtype=int),
-                 root_q=int(m.jnt_qposadr[self.joint_id(ROOT_JOINT)]),
-                 root_v=int(m.jnt_dofadr[self.joint_id(ROOT_JOINT)]))
-        self._cache["coupling"] = c
-        return c
-
     @property
     def dependent_names(self) -> tuple[str, ...]:
-        return self._coupling()["dep_names"]
+        return self.coupling.dep_names
 
     def dependent(self, coords: np.ndarray, order: int = 0) -> np.ndarray:
         """Dependent dof values (order 0) or their derivatives d^order q_dep / d q_indep^order, shape (n, n_dep).
 
         coords: [rad or m], shape (n, 14), in :attr:`coordinate_names` order.
         """
-        c = self._coupling()
-        x = np.atleast_2d(coords)[:, c["indep_col"] - 6] - c["x0"]
-        a = c["coef"]
+        c = self.coupling
+        x = np.atleast_2d(coords)[:, c.indep_col - 6] - c.x0
+        a = c.coef
         if order == 0:
-            return c["y0"] + sum(a[:, k] * x**k for k in range(5))
+            return c.y0 + sum(a[:, k] * x**k for k in range(5))
         if order == 1:
             return sum((k * a[:, k] * x ** (k - 1) for k in range(1, 5)), np.zeros_like(x))
         if order == 2:
@@ -347,63 +315,42 @@ class MskModel:
 
     def full_qpos(self, root_qpos: np.ndarray, coords: np.ndarray) -> np.ndarray:
         """qpos, shape (n, nq), from the root pose (n, 7) (MuJoCo free-joint layout) and the coordinates (n, 14)."""
-        c = self._coupling()
+        c = self.coupling
         coords = np.atleast_2d(coords)
         q = np.tile(self.model.qpos0, (coords.shape[0], 1))
-        q[:, c["root_q"]:c["root_q"] + 7] = root_qpos
-        q[:, c["coord_q"]] = coords
-        q[:, c["dep_q"]] = self.dependent(coords)
+        q[:, c.root_q:c.root_q + 7] = root_qpos
+        q[:, c.coord_q] = coords
+        q[:, c.dep_q] = self.dependent(coords)
         return q
 
     def coupling_matrix(self, coords: np.ndarray) -> np.ndarray:
         """G = d qvel_full / d qvel_indep, shape (n, nv, n_dof) (independent order: :attr:`dof_names`)."""
-        c = self._coupling()
+        c = self.coupling
         coords = np.atleast_2d(coords)
         g = np.zeros((coords.shape[0], self.model.nv, len(self.dof_names)))
-        g[:, c["root_v"] + np.arange(6), np.arange(6)] = 1.0
-        g[:, c["coord_v"], 6 + np.arange(len(self.coordinate_names))] = 1.0
-        g[:, c["dep_v"], c["indep_col"]] = self.dependent(coords, 1)
+        g[:, c.root_v + np.arange(6), np.arange(6)] = 1.0
+        g[:, c.coord_v, 6 + np.arange(len(self.coordinate_names))] = 1.0
+        g[:, c.dep_v, c.indep_col] = self.dependent(coords, 1)
         return g
 
     def full_qvel_qacc(self, coords, root_vel, coord_vel, root_acc, coord_acc) -> tuple[np.ndarray, np.ndarray]:
         """Full qvel, qacc (n, nv) from independent velocities/accelerations (chain rule through the coupling)."""
-        c = self._coupling()
+        c = self.coupling
         coords = np.atleast_2d(coords)
         n = coords.shape[0]
         qv, qa = np.zeros((n, self.model.nv)), np.zeros((n, self.model.nv))
-        qv[:, c["root_v"]:c["root_v"] + 6], qa[:, c["root_v"]:c["root_v"] + 6] = root_vel, root_acc
-        qv[:, c["coord_v"]], qa[:, c["coord_v"]] = coord_vel, coord_acc
-        xd, xdd = np.atleast_2d(coord_vel)[:, c["indep_col"] - 6], np.atleast_2d(coord_acc)[:, c["indep_col"] - 6]
+        qv[:, c.root_v:c.root_v + 6], qa[:, c.root_v:c.root_v + 6] = root_vel, root_acc
+        qv[:, c.coord_v], qa[:, c.coord_v] = coord_vel, coord_acc
+        xd, xdd = np.atleast_2d(coord_vel)[:, c.indep_col - 6], np.atleast_2d(coord_acc)[:, c.indep_col - 6]
         d1, d2 = self.dependent(coords, 1), self.dependent(coords, 2)
-        qv[:, c["dep_v"]] = d1 * xd
-        qa[:, c["dep_v"]] = d1 * xdd + d2 * xd**2
+        qv[:, c.dep_v] = d1 * xd
+        qa[:, c.dep_v] = d1 * xdd + d2 * xd**2
         return qv, qa
 
     # ---------------------------------------------------------------- analysis model maps
-    def analysis_index(self) -> dict:
-        """Index maps base -> analysis model: qpos (nq,), dof (nv,); reaction joints/dofs per joint name."""
-        if "analysis" in self._cache:
-            return self._cache["analysis"]
-        m, a = self.model, self.analysis_model
-        qmap, vmap = np.zeros(m.nq, int), np.zeros(m.nv, int)
-        for j in range(m.njnt):
-            ja = self.joint_id(m.joint(j).name, analysis=True)
-            nq = {0: 7, 1: 4}.get(int(m.jnt_type[j]), 1)
-            nd = {0: 6, 1: 3}.get(int(m.jnt_type[j]), 1)
-            qmap[m.jnt_qposadr[j]:m.jnt_qposadr[j] + nq] = a.jnt_qposadr[ja] + np.arange(nq)
-            vmap[m.jnt_dofadr[j]:m.jnt_dofadr[j] + nd] = a.jnt_dofadr[ja] + np.arange(nd)
-        names = {f"hip_{s}": [f"hip_{s}_reaction_{ax}" for ax in _AXES] for s in SIDES}
-        names.update({f"knee_{s}": [f"{n}_{s}" for n in KNEE_TRANSLATIONS] + [f"knee_{s}_reaction_n"] for s in SIDES})
-        rxn_joints = {}
-        for name, joints in names.items():
-            ids = [mujoco.mj_name2id(a, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joints]
-            if min(ids) >= 0:
-                rxn_joints[name] = np.array(ids)
-        rxn = {name: a.jnt_dofadr[ids] for name, ids in rxn_joints.items()}
-        out = dict(qpos=qmap, dof=vmap, reaction=rxn, reaction_joints=rxn_joints,
-                   reaction_body={n: b for n, b in REACTION_JOINTS})
-        self._cache["analysis"] = out
-        return out
+    def analysis_index(self) -> AnalysisIndex:
+        """Index maps base -> analysis model (see :class:`AnalysisIndex`)."""
+        return self.analysis
 
     def muscles_crossing(self, joint: str) -> tuple[str, ...]:
         """Muscles whose path has points both inside and outside the child subtree of ``hip_r/l`` or ``knee_r/l``."""
@@ -411,7 +358,7 @@ class MskModel:
         if joint not in bodies:
             raise UnknownNameError("joint reaction", joint, tuple(bodies))
         m = self.model
-        sub = _subtree(m, self.body_id(bodies[joint]))
+        sub = subtree_mask(m, self.body_id(bodies[joint]))
         out = []
         for i, name in enumerate(self.muscle_names):
             t = m.actuator_trnid[i, 0]
@@ -424,7 +371,105 @@ class MskModel:
         return tuple(out)
 
 
-def _subtree(m: mujoco.MjModel, root: int) -> np.ndarray:
+@dataclass(frozen=True)
+class KneeCoupling:
+    """MyoLeg's joint-equality coupling: each dependent dof is a quartic polynomial of one independent coordinate.
+
+    dep_q / dep_v: qpos / dof addresses of the dependent joints (n_dep,); indep_col: column of the independent
+    coordinate in the independent-dof order (6 root dofs + coordinates); coef (n_dep, 5): polynomial coefficients
+    in (x - x0); y0, x0: reference values; coord_q / coord_v: qpos / dof addresses of the coordinates; root_q /
+    root_v: addresses of the free joint.
+    """
+
+    dep_q: np.ndarray
+    dep_v: np.ndarray
+    indep_col: np.ndarray
+    coef: np.ndarray
+    y0: np.ndarray
+    x0: np.ndarray
+    dep_names: tuple[str, ...]
+    coord_q: np.ndarray
+    coord_v: np.ndarray
+    root_q: int
+    root_v: int
+
+
+def knee_coupling(m: mujoco.MjModel, coordinate_names: tuple[str, ...]) -> KneeCoupling:
+    """The :class:`KneeCoupling` of ``m`` (every joint equality with a second joint), names checked."""
+
+    def jid(name: str) -> int:
+        i = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if i < 0:
+            raise UnknownNameError("joint", name, [s for s in _names(m, mujoco.mjtObj.mjOBJ_JOINT, m.njnt) if s])
+        return i
+
+    dep_q, dep_v, indep_col, coef, y0, x0, names = [], [], [], [], [], [], []
+    for e in range(m.neq):
+        if m.eq_type[e] != mujoco.mjtEq.mjEQ_JOINT or m.eq_obj2id[e] < 0:
+            continue
+        jd, ji = int(m.eq_obj1id[e]), int(m.eq_obj2id[e])
+        ind_name = m.joint(ji).name
+        if ind_name not in coordinate_names:
+            raise UnknownCoordinateError(ind_name, coordinate_names)
+        names.append(m.joint(jd).name)
+        dep_q.append(m.jnt_qposadr[jd])
+        dep_v.append(m.jnt_dofadr[jd])
+        indep_col.append(6 + coordinate_names.index(ind_name))
+        coef.append(np.array(m.eq_data[e, :5], dtype=float))
+        y0.append(m.qpos0[m.jnt_qposadr[jd]])
+        x0.append(m.qpos0[m.jnt_qposadr[ji]])
+    coord_j = [jid(n) for n in coordinate_names]
+    root = jid(ROOT_JOINT)
+    return KneeCoupling(dep_q=np.array(dep_q, dtype=int), dep_v=np.array(dep_v, dtype=int),
+                        indep_col=np.array(indep_col, dtype=int), coef=np.array(coef, dtype=float).reshape(-1, 5),
+                        y0=np.array(y0, dtype=float), x0=np.array(x0, dtype=float), dep_names=tuple(names),
+                        coord_q=np.array([m.jnt_qposadr[j] for j in coord_j], dtype=int),
+                        coord_v=np.array([m.jnt_dofadr[j] for j in coord_j], dtype=int),
+                        root_q=int(m.jnt_qposadr[root]), root_v=int(m.jnt_dofadr[root]))
+
+
+@dataclass(frozen=True)
+class AnalysisIndex:
+    """Index maps from the base model to the analysis model (which has the virtual reaction slides).
+
+    qpos (nq,) and dof (nv,): where each base qpos / dof lives in the analysis model; reaction: joint name
+    (``hip_r``, ``knee_l``, ...) -> the three analysis dofs that measure its reaction; reaction_joints: the same as
+    analysis joint ids; reaction_body: joint name -> its child body.
+    """
+
+    qpos: np.ndarray
+    dof: np.ndarray
+    reaction: MappingProxyType
+    reaction_joints: MappingProxyType
+    reaction_body: MappingProxyType
+
+
+def analysis_index(m: mujoco.MjModel, a: mujoco.MjModel) -> AnalysisIndex:
+    """The :class:`AnalysisIndex` of base model ``m`` and its analysis model ``a`` (joints matched by name)."""
+    qmap, vmap = np.zeros(m.nq, int), np.zeros(m.nv, int)
+    for j in range(m.njnt):
+        ja = mujoco.mj_name2id(a, mujoco.mjtObj.mjOBJ_JOINT, m.joint(j).name)
+        if ja < 0:
+            raise UnknownNameError("analysis-model joint", m.joint(j).name,
+                                   [s for s in _names(a, mujoco.mjtObj.mjOBJ_JOINT, a.njnt) if s])
+        nq = {0: 7, 1: 4}.get(int(m.jnt_type[j]), 1)
+        nd = {0: 6, 1: 3}.get(int(m.jnt_type[j]), 1)
+        qmap[m.jnt_qposadr[j]:m.jnt_qposadr[j] + nq] = a.jnt_qposadr[ja] + np.arange(nq)
+        vmap[m.jnt_dofadr[j]:m.jnt_dofadr[j] + nd] = a.jnt_dofadr[ja] + np.arange(nd)
+    names = {f"hip_{s}": [f"hip_{s}_reaction_{ax}" for ax in _AXES] for s in SIDES}
+    names.update({f"knee_{s}": [f"{n}_{s}" for n in KNEE_TRANSLATIONS] + [f"knee_{s}_reaction_n"] for s in SIDES})
+    rxn_joints = {}
+    for name, joints in names.items():
+        ids = [mujoco.mj_name2id(a, mujoco.mjtObj.mjOBJ_JOINT, j) for j in joints]
+        if min(ids) >= 0:
+            rxn_joints[name] = np.array(ids)
+    rxn = {name: a.jnt_dofadr[ids] for name, ids in rxn_joints.items()}
+    return AnalysisIndex(qpos=qmap, dof=vmap, reaction=MappingProxyType(rxn),
+                         reaction_joints=MappingProxyType(rxn_joints),
+                         reaction_body=MappingProxyType({n: b for n, b in REACTION_JOINTS}))
+
+
+def subtree_mask(m: mujoco.MjModel, root: int) -> np.ndarray:
     """Boolean mask over bodies: True for ``root`` and its descendants."""
     mask = np.zeros(m.nbody, bool)
     for b in range(m.nbody):
@@ -443,13 +488,11 @@ def _check_side(side: str) -> str:
 
 def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False, lai_glmax=False) -> MskModel:
     muscles = _names(model, mujoco.mjtObj.mjOBJ_ACTUATOR, model.nu)
-    mm = MskModel(model, analysis, scale, implant, tuple(coords), muscles, xml, hip_wraps, lai_glmax)
-    mm.joint_id(ROOT_JOINT)
+    coords = tuple(coords)
+    mm = MskModel(model, analysis, scale, implant, coords, muscles, knee_coupling(model, coords),
+                  analysis_index(model, analysis), xml, hip_wraps, lai_glmax)
     for n in coords:
-        mm.joint_id(n)
         mm.joint_id(n, analysis=True)
-    mm._coupling()
-    mm.analysis_index()
     return mm
 
 
@@ -457,9 +500,9 @@ def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: 
                 lai_glmax: bool = True) -> MskModel:
     """Compose MyoLeg + project pieces.
 
-    scale: :class:`msk.scaling.SubjectScale` or None (generic model). implant: sites of the implant head and cup.
+    scale: :class:`msk.model.scaling.SubjectScale` or None (generic model). implant: sites of the implant head and cup.
     hip_wraps: restore the glmax1/glmax2/psoas/iliacus pelvis wrap cylinders of Rajagopal 2016 that MyoLeg's
-        conversion dropped (:mod:`msk.wrapping`; paths within 0.5 mm of OpenSim's over the hip's range, glmax1
+        conversion dropped (:mod:`msk.model.wrapping`; paths within 0.5 mm of OpenSim's over the hip's range, glmax1
         moment arm at 90 deg flexion -31 mm instead of -9 mm). Default on; False gives MyoLeg's own paths.
     lai_glmax: the longer gluteus maximus tendons of Lai et al. (2017) (:data:`LAI2017_GLMAX_SLACK_SHIFT`), for
         deep hip flexion. Default on; False keeps Rajagopal 2016's (MyoLeg's).

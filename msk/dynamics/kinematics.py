@@ -24,9 +24,9 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 from scipy.spatial.transform import Rotation, RotationSpline
 
-from .errors import MotionFormatError, UnknownCoordinateError
-from .model import PELVIS_BODY, ROOT_BODY, MskModel
-from .motion import Motion
+from ..errors import MotionFormatError, UnknownCoordinateError
+from ..model import PELVIS_BODY, ROOT_BODY, MskModel
+from ..motion import Motion
 
 __all__ = ["States", "states_from_motion", "pelvis_offset", "is_periodic", "PERIODIC_PAD"]
 
@@ -143,7 +143,7 @@ def states_from_motion(model: MskModel, motion: Motion, *, filter_hz: float | No
         if name not in names:
             raise UnknownCoordinateError(name, names)
     n, t = motion.n_frames, motion.time
-    coords = np.tile(model.model.qpos0[model._coupling()["coord_q"]], (n, 1))
+    coords = np.tile(model.model.qpos0[model.coupling.coord_q], (n, 1))
     for k, name in enumerate(motion.coordinate_names):
         coords[:, names.index(name)] = motion.coordinates[:, k]
     missing = tuple(c for c in names if c not in motion.coordinate_names)

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from .errors import MskError
+from ..errors import MskError
 
 __all__ = ["CRITERIA", "MuscleProblemError", "MuscleProblem", "StaticOptimizationQP", "build_static_optimization"]
 

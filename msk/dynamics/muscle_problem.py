@@ -1,4 +1,4 @@
-"""Muscle arrays of static optimisation (:class:`msk.so_problem.MuscleProblem`) from the model and the states.
+"""Muscle arrays of static optimisation (:class:`msk.dynamics.so_problem.MuscleProblem`) from the model and the states.
 
 Per frame, on the analysis model (same muscle paths as the base model):
 
@@ -17,10 +17,10 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from ..model import MskModel
+from ..model.muscle_paths import muscle_lengths_jacobian
 from .inverse_dynamics import JointLoads, set_analysis_state
 from .kinematics import States
-from .model import MskModel
-from .muscle_paths import muscle_lengths_jacobian
 from .so_problem import MuscleProblem
 
 __all__ = ["MuscleProblem", "build_muscle_problem", "max_isometric_force", "muscle_frame"]
@@ -59,7 +59,7 @@ def build_muscle_problem(model: MskModel, states: States, loads: JointLoads, *,
     """
     m = model.analysis_model
     d = mujoco.MjData(m)
-    idx = model.analysis_index()
+    idx = model.analysis
     n, nc, nm = states.n_frames, len(model.coordinate_names), m.nu
     g_mat = model.coupling_matrix(states.coordinates)
     arms = np.zeros((n, nc, nm))
@@ -68,7 +68,7 @@ def build_muscle_problem(model: MskModel, states: States, loads: JointLoads, *,
         set_analysis_state(model, d, states, k)
         mujoco.mj_forward(m, d)
         dldq, gain[k], passive[k] = muscle_frame(m, d)
-        arms[k] = -(g_mat[k].T @ dldq[:, idx["dof"]].T)[6:]
+        arms[k] = -(g_mat[k].T @ dldq[:, idx.dof].T)[6:]
     target = loads.coordinate_forces - (loads.passive_forces if include_joint_damping else 0.0)
     return MuscleProblem(model.coordinate_names, model.muscle_names, arms, gain, passive, target,
                          max_isometric_force(m))
