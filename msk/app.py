@@ -1,27 +1,26 @@
 """The main job behind the CLI: motion -> musculoskeletal pipeline -> contact -> files and replay.
 
-Functions here are what ``msk simulate`` / ``msk liner`` / ``msk hipstress`` run; notebooks and the sweep engine
-call the stage APIs (``msk.simulate``, ``contact``) directly. Output files are written atomically.
+Functions here are what ``msk simulate`` / ``msk liner`` / ``msk hipstress`` run, each on a frozen options value
+(:mod:`msk.options`); notebooks and the sweep engine call the stage APIs (``msk.simulate``,
+:mod:`msk.contact_stage`, ``contact``) directly. The app only orders the stages and writes what they return;
+output files are written atomically.
 """
 
 from __future__ import annotations
 
 import sys
 import time as time_module
-from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
 
 import numpy as np
 
 from .errors import MotionFormatError, MskError, OutputExistsError
+from .options import HipstressOptions, LinerRunOptions, SimulateOptions
 from .report import (
     cycle_percent,
     hip_table,
-    liner_dict,
-    liner_summary,
     msk_summary,
-    peak_frame,
     print_cartilage,
     print_liner,
     print_msk,
@@ -30,7 +29,7 @@ from .report import (
 
 GRAVITY = 9.81  # [m/s^2], as in MyoLeg (opt.gravity)
 
-__all__ = ["prepare_output_dir", "TqdmProgress", "read_force_history", "load_motion", "pelvis_from_femur",
+__all__ = ["prepare_output_dir", "TqdmProgress", "read_force_history", "load_motion", "build_run_model",
            "write_replay", "run_simulate", "run_liner", "run_hipstress"]
 
 
@@ -68,18 +67,6 @@ class TqdmProgress:
         if self._bar is not None:
             self._bar.close()
             self._bar = None
-
-
-def _liner_geometry(args):
-    from contact.liner import LinerGeometry
-
-    kw = dict(head_diameter_mm=args.head_diameter_mm, thickness_mm=args.liner_thickness_mm,
-              cup_outer_diameter_mm=args.cup_diameter_mm)
-    if args.clearance_mm is not None:
-        kw["radial_clearance_mm"] = args.clearance_mm
-    if args.liner_faces is not None:
-        kw["n_faces"] = args.liner_faces
-    return LinerGeometry(**kw)
 
 
 def read_force_history(path: Path, columns=None) -> tuple[np.ndarray, np.ndarray, tuple[str, str, str]]:
@@ -123,33 +110,32 @@ def read_force_history(path: Path, columns=None) -> tuple[np.ndarray, np.ndarray
     return np.asarray(time, dtype=float), force, tuple(columns)
 
 
-def run_liner(args, *, stream: TextIO = sys.stdout) -> dict:
+def run_liner(opts: LinerRunOptions, *, stream: TextIO = sys.stdout) -> dict:
     """``msk liner``: liner contact from a force history file; writes liner_contact.{csv,sto,png}, summary.json."""
-    from contact.liner import build_liner, liner_contact_history
-
+    from .contact_stage import liner_entry, liner_stage, liner_summary
     from .record.tables import write_summary_json
 
-    time, force, cols = read_force_history(args.forces, args.columns)
-    if args.body_weight is not None:
-        force = force * (args.body_weight / 100.0)
-    out = prepare_output_dir(args.out, overwrite=args.overwrite)
-    geometry = _liner_geometry(args)
-    liner = build_liner(geometry)
-    progress = TqdmProgress("liner contact", enabled=not getattr(args, "quiet", False))
-    t0 = time_module.perf_counter()
-    if args.frame == "pelvis":
-        series = liner_contact_history(force, liner=liner, cup_inclination_deg=args.cup_inclination_deg,
-                                       cup_anteversion_deg=args.cup_anteversion_deg, side=args.side,
-                                       progress=progress)
+    time, force, cols = read_force_history(opts.forces, opts.columns)
+    if opts.body_weight is not None:
+        force = force * (opts.body_weight / 100.0)
+    out = prepare_output_dir(opts.out, overwrite=opts.overwrite)
+    progress = TqdmProgress("liner contact", enabled=not opts.quiet)
+    if opts.frame == "pelvis":
+        stage = liner_stage(force, time, opts.liner, opts.side, progress=progress)
+        series, liner_summary_entries = stage.series, dict(stage.summary)
     else:
-        from contact.laws import LinearLaw
-        from contact.solver import solve_history
+        from contact import LinearLaw, build_liner, solve_history
 
+        geometry = opts.liner.geometry()
+        liner = build_liner(geometry)
+        t0 = time_module.perf_counter()
         series = solve_history(liner.bed, liner.gap(), LinearLaw(), -force, progress=progress)
-    seconds = time_module.perf_counter() - t0
+        liner_summary_entries = liner_summary(series, time, time_module.perf_counter() - t0)
+        liner_summary_entries["liner"] = liner_entry(geometry, opts.liner)
     progress.close()
-    summary = {"source": str(args.forces), "force_columns": list(cols), "force_frame": args.frame,
-               "n_frames": int(time.size), "liner": liner_dict(geometry, args), **liner_summary(series, time, seconds)}
+    liner_info = liner_summary_entries.pop("liner")
+    summary = {"source": str(opts.forces), "force_columns": list(cols), "force_frame": opts.frame,
+               "n_frames": int(time.size), "liner": liner_info, **liner_summary_entries}
     write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
     write_summary_json(out / "summary.json", summary)
     print_liner(stream, summary)
@@ -157,66 +143,70 @@ def run_liner(args, *, stream: TextIO = sys.stdout) -> dict:
     return summary
 
 
-def run_hipstress(args, *, stream: TextIO = sys.stdout) -> dict:
+def run_hipstress(opts: HipstressOptions, *, stream: TextIO = sys.stdout) -> dict:
     """``msk hipstress``: the analytic (Iglic) hip-stress model for one radiographic case; prints its report."""
-    from contact.hipstress import hip_stress_case
+    from contact import hip_stress_case
 
-    weight = None if args.mass is None else args.mass * GRAVITY
-    case = hip_stress_case(force_n=args.force, inclination_deg=args.inclination_deg, ce_angle_deg=args.ce_deg,
-                           head_radius_mm=args.head_radius_mm, body_weight_n=weight)
+    weight = None if opts.mass is None else opts.mass * GRAVITY
+    case = hip_stress_case(force_n=opts.force, inclination_deg=opts.inclination_deg, ce_angle_deg=opts.ce_deg,
+                           head_radius_mm=opts.head_radius_mm, body_weight_n=weight)
     stream.write(case.format_report())
     return {"hipstress_peak_pressure_mpa": case.peak * 1e-6, "hipstress_pole_deg": float(np.degrees(case.pole))}
 
 
-def load_motion(args, model):
-    """The motion named on the command line: a built-in one (on ``model``) or the user's OpenSim files."""
-    if args.kinematics is not None:
+def load_motion(opts: SimulateOptions, model):
+    """The motion the options name: a built-in one (on ``model``) or the user's OpenSim files."""
+    if opts.kinematics is not None:
         from .io.convert import load_opensim_motion
 
-        in_degrees = {"auto": None, "yes": True, "no": False}[args.in_degrees]
-        return load_opensim_motion(args.kinematics, args.grf, args.external_loads, in_degrees=in_degrees,
-                                   time_range=None if args.time_range is None else tuple(args.time_range),
-                                   unknown_coordinates="drop" if args.ignore_unknown_coordinates else "error")
+        return load_opensim_motion(opts.kinematics, opts.grf, opts.external_loads, in_degrees=opts.in_degrees,
+                                   time_range=opts.time_range,
+                                   unknown_coordinates="drop" if opts.ignore_unknown_coordinates else "error")
     from .motions import builtin_motion
 
-    return builtin_motion(args.motion, side=args.side, n_frames=args.frames, model=model)
+    return builtin_motion(opts.motion, side=opts.side, n_frames=opts.frames, model=model)
 
 
-def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
+def build_run_model(opts: SimulateOptions):
+    """The model the options describe: MyoLeg with the implant sites, wraps, gluteus maximus tendons and scale."""
+    from .model import ImplantConfig, SubjectScale, build_model
+
+    scale = None if opts.mass is None else SubjectScale(mass_kg=opts.mass, height_m=opts.height)
+    implant = ImplantConfig(head_radius=opts.liner.head_diameter_mm * 5e-4,
+                            cup_inclination_deg=opts.liner.cup_inclination_deg,
+                            cup_anteversion_deg=opts.liner.cup_anteversion_deg)
+    return build_model(scale=scale, implant=implant, hip_wraps=not opts.myoleg_paths,
+                       lai_glmax=not opts.rajagopal_glmax)
+
+
+def _model_entry(model) -> dict:
+    scale = model.scale
+    return {"name": "MyoLeg (myo-sim)", "hip_wraps": model.hip_wraps, "lai2017_glmax_tendons": model.lai_glmax,
+            "knee_centre": "Rajagopal 2016 (tibia_r_offset)", "mass_kg": None if scale is None else scale.mass_kg,
+            "height_m": None if scale is None else scale.height_m}
+
+
+def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout) -> dict:
     """``msk simulate``: the main job. Writes hip_contact.{sto,csv,png}, contact tables, summary.json, replay.rrd."""
-    from .model import ImplantConfig, build_model
     from .pipeline import simulate
     from .record.plots import plot_hip_force
     from .record.tables import write_csv, write_sto, write_summary_json
 
     t_start = time_module.perf_counter()
     viewer_error = None
-    out = prepare_output_dir(args.out, overwrite=args.overwrite)
-    if args.connect:  # fail before the run, not after it
+    out = prepare_output_dir(opts.out, overwrite=opts.overwrite)
+    if opts.replay.connect:  # fail before the run, not after it
         from .record.rerun_log import check_viewer
 
-        check_viewer(args.connect)
-    scale = None
-    if args.mass is not None:
-        from .model.scaling import SubjectScale
-
-        scale = SubjectScale(mass_kg=args.mass, height_m=args.height)
-    implant = ImplantConfig(head_radius=args.head_diameter_mm * 5e-4, cup_inclination_deg=args.cup_inclination_deg,
-                            cup_anteversion_deg=args.cup_anteversion_deg)
-    model = build_model(scale=scale, implant=implant, hip_wraps=not getattr(args, "myoleg_paths", False),
-                        lai_glmax=not getattr(args, "rajagopal_glmax", False))
-    motion = load_motion(args, model)
-    quiet = getattr(args, "quiet", False)
-    progress = TqdmProgress("static optimisation", enabled=not quiet)
-    criterion = args.criterion.replace("-", "_")
-    result = simulate(motion, model=model, side=args.side, criterion=criterion, progress=progress)
+        check_viewer(opts.replay.connect)
+    model = build_run_model(opts)
+    motion = load_motion(opts, model)
+    progress = TqdmProgress("static optimisation", enabled=not opts.quiet)
+    result = simulate(motion, model=model, side=opts.side, criterion=opts.criterion, progress=progress)
     progress.close()
     summary = msk_summary(result)
     summary["source"] = motion.source or motion.name
-    summary["model"] = {"name": "MyoLeg (myo-sim)", "hip_wraps": model.hip_wraps, "lai2017_glmax_tendons":
-                        model.lai_glmax, "knee_centre": "Rajagopal 2016 (tibia_r_offset)",
-                        "mass_kg": None if scale is None else scale.mass_kg,
-                        "height_m": None if scale is None else scale.height_m}
+    summary["model"] = _model_entry(model)
     time = result.time
     cycle = result.cycle_percent if result.cycle_percent is not None else cycle_percent(time)
 
@@ -225,34 +215,20 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     write_csv(out / "hip_contact.csv", time, names, values)
     hip = result.hip
     plot_hip_force(out / "hip_contact.png", cycle, 100.0 * hip.force_bergmann / result.body_weight,
-                   frame_label="Bergmann/OrthoLoad", title=f"Hip contact force, {motion.name}, {args.side}")
+                   frame_label="Bergmann/OrthoLoad", title=f"Hip contact force, {motion.name}, {opts.side}")
 
-    series, contact = None, None
-    if args.liner and args.hip == "tha":
-        from contact.liner import build_liner, liner_contact_history
+    stage = None
+    if opts.contact:
+        stage = _contact(opts, model, result, out)
+        summary.update(stage.summary)
 
-        geometry = _liner_geometry(args)
-        liner = build_liner(geometry)
-        bar = TqdmProgress("liner contact", enabled=not quiet)
+    if opts.replay.wanted:
         t0 = time_module.perf_counter()
-        series = liner_contact_history(hip.force_pelvis, liner=liner, cup_inclination_deg=args.cup_inclination_deg,
-                                       cup_anteversion_deg=args.cup_anteversion_deg, side=args.side, progress=bar)
-        bar.close()
-        summary.update(liner_summary(series, time, time_module.perf_counter() - t0))
-        summary["liner"] = liner_dict(geometry, args)
-        write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
-        from contact.placement import pelvis_from_liner
-
-        contact = _ReplaySurface(liner.vertices, liner.faces, liner.bearing,
-                                 pelvis_from_liner(args.cup_inclination_deg, args.cup_anteversion_deg, args.side))
-    elif args.liner and args.hip == "natural":
-        series, contact = _natural_hip(args, model, result, summary, out, time)
-
-    if args.replay or args.spawn or args.connect:
-        t0 = time_module.perf_counter()
-        rrd = out / "replay.rrd" if args.replay else None
+        rrd = out / "replay.rrd" if opts.replay.write else None
         try:
-            write_replay(rrd, model, result, series, contact, summary, spawn=args.spawn, connect=args.connect)
+            write_replay(rrd, model, result, None if stage is None else stage.series,
+                         None if stage is None else stage.surface, summary, spawn=opts.replay.spawn,
+                         connect=opts.replay.connect)
         except MskError as exc:  # the viewer could not be reached: keep the files, report it, fail at the end
             viewer_error = exc
             summary["viewer_error"] = str(exc)
@@ -270,90 +246,37 @@ def run_simulate(args, *, stream: TextIO = sys.stdout) -> dict:
     return summary
 
 
-def pelvis_from_femur(model, qpos: np.ndarray, side: str) -> np.ndarray:
-    """(n, 3, 3) orientation of the femur body in the pelvis body frame for each row of ``qpos``."""
-    import mujoco
-
-    m = model.model
-    data = mujoco.MjData(m)
-    ip, ifem = model.body_id("pelvis"), model.body_id(f"femur_{side}")
-    out = np.empty((len(qpos), 3, 3))
-    for k, q in enumerate(qpos):
-        data.qpos[:] = q
-        mujoco.mj_kinematics(m, data)
-        out[k] = data.xmat[ip].reshape(3, 3).T @ data.xmat[ifem].reshape(3, 3)
-    return out
-
-
-def _natural_hip(args, model, result, summary, out, time):
-    from contact.cartilage import cartilage_contact_history
-    from contact.hipstress import hipstress_history
-    from contact.natural_hip import NaturalHip
-
-    hip_geometry = NaturalHip(head_radius_m=args.femoral_head_radius_mm * 1e-3, ce_angle_deg=args.ce_deg)
-    bar = TqdmProgress("cartilage contact", enabled=not getattr(args, "quiet", False))
-    t0 = time_module.perf_counter()
-    hip = result.hip
-    rotations = pelvis_from_femur(model, result.states.qpos, args.side)
-    cartilage = cartilage_contact_history(hip.force_pelvis, hip=hip_geometry, rotations=rotations, side=args.side,
-                                          progress=bar)
-    bar.close()
-    seconds = time_module.perf_counter() - t0
-    series = cartilage.contact
-    k = peak_frame(series)
-    analytic = hipstress_history(hip.force_pelvis, head_radius_m=hip_geometry.head_radius_m,
-                                 ce_angle_deg=args.ce_deg, side=args.side, body_weight_n=result.body_weight)
-    valid = np.asarray(analytic.valid, dtype=bool)
-    summary.update({
-        "cartilage_peak_pressure_mpa": float(series.peak_pressure[k] * 1e-6),
-        "cartilage_peak_time_s": float(time[k]),
-        "cartilage_mean_pressure_mpa_at_peak": float(series.mean_pressure[k] * 1e-6),
-        "cartilage_contact_area_ratio_pct_at_peak": float(series.contact_area[k] / cartilage.cartilage_area * 100.0),
-        "cartilage_failed_frames": [int(i) for i in np.flatnonzero(series.status == 2)],
-        "cartilage_seconds_per_frame": float(seconds / max(series.n_frames, 1)),
-        "hipstress_peak_pressure_mpa": float(np.max(analytic.peak[valid]) * 1e-6) if valid.any() else None,
-        "hipstress_invalid_frames": int(np.count_nonzero(~valid)),
-        "natural_hip": {"head_radius_mm": args.femoral_head_radius_mm, "ce_angle_deg": args.ce_deg},
-    })
-    names, values = cartilage.table()
+def _contact(opts: SimulateOptions, model, result, out: Path):
+    """Run the contact stage the options ask for and write its tables and plot."""
+    from .contact_stage import liner_stage, natural_hip_stage
     from .record.plots import plot_contact
     from .record.tables import write_csv, write_sto
 
-    write_csv(out / "cartilage_contact.csv", time, names, values)
-    write_sto(out / "cartilage_contact.sto", time, names, values, name="cartilage_contact")
-    plot_contact(out / "cartilage_contact.png", cycle_percent(time), series.peak_pressure * 1e-6,
-                 series.mean_pressure * 1e-6, series.contact_area / cartilage.cartilage_area * 100.0,
+    time = result.time
+    if opts.hip == "tha":
+        bar = TqdmProgress("liner contact", enabled=not opts.quiet)
+        stage = liner_stage(result.hip.force_pelvis, time, opts.liner, opts.side, progress=bar)
+        bar.close()
+        write_contact_outputs(out, "liner_contact", time, stage.series, title="Liner contact")
+        return stage
+    bar = TqdmProgress("cartilage contact", enabled=not opts.quiet)
+    stage = natural_hip_stage(result, model, opts.natural, opts.side, progress=bar)
+    bar.close()
+    cart, hipstress = stage.tables
+    series = stage.series
+    write_csv(out / f"{cart.stem}.csv", time, cart.names, cart.values)
+    write_sto(out / f"{cart.stem}.sto", time, cart.names, cart.values, name=cart.stem)
+    plot_contact(out / f"{cart.stem}.png", cycle_percent(time), series.peak_pressure * 1e-6,
+                 series.mean_pressure * 1e-6, series.contact_area / stage.bearing_area * 100.0,
                  title="Cartilage contact (natural hip)", area_label="contact area [% of acetabular cartilage]")
-    hs_names, hs_values = analytic.table()
-    write_csv(out / "hipstress.csv", time, hs_names, hs_values)
-    return series, _ReplaySurface.of_cartilage(cartilage, args.side)
-
-
-@dataclass(frozen=True)
-class _ReplaySurface:
-    """The bearing mesh shown in the replay: vertices [m] in the bearing frame, faces, the mask of faces carrying
-    springs (None: all), and the bearing frame's orientation in the pelvis (``pelvis_from_bearing``)."""
-
-    vertices: np.ndarray
-    faces: np.ndarray
-    bearing: np.ndarray | None
-    pelvis_from_bearing: np.ndarray
-
-    @classmethod
-    def of_cartilage(cls, cartilage, side: str):
-        """Acetabular cartilage; the hip frame has pelvis axes, a left hip mirrored in z (un-mirrored here)."""
-        v = np.asarray(cartilage.vertices, dtype=float)
-        f = np.asarray(cartilage.faces)
-        if side == "l":  # hip frame z = -pelvis z: mirror back and keep the winding outward-consistent
-            v = v * np.array([1.0, 1.0, -1.0])
-            f = f[:, ::-1]
-        return cls(v, f, None, np.eye(3))
+    write_csv(out / f"{hipstress.stem}.csv", time, hipstress.names, hipstress.values)
+    return stage
 
 
 def write_replay(path, model, result, series, contact, summary, *, spawn=False, connect=None):
     """Record the replay (bones, muscles, hip force arrow, coloured bearing surface, plots, summary panel).
 
-    contact: the :class:`_ReplaySurface` the contact series was solved on (or None).
+    contact: the :class:`msk.contact_stage.BearingSurface` the contact series was solved on (or None).
     """
     from .record import contact_inputs, hip_force_inputs, record_replay, reserve_scalars, world_from_contact_on_pelvis
     from .record.mujoco_scene import extract_scene

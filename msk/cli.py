@@ -1,7 +1,8 @@
 """Command line: ``msk simulate``, ``msk liner``, ``msk hipstress`` — a thin layer over :mod:`msk.app`.
 
-Every command validates its arguments here, at the boundary, and turns :class:`~msk.errors.MskError` /
-:class:`~contact.errors.ContactError` into a one-line message and exit status 2 (no traceback for bad input).
+Every command turns its arguments into a frozen options value (:mod:`msk.options`, validated there, before any
+model is built) and hands it to :mod:`msk.app`; :class:`~msk.errors.MskError` /
+:class:`~contact.errors.ContactError` become a one-line message and exit status 2 (no traceback for bad input).
 """
 
 from __future__ import annotations
@@ -10,9 +11,9 @@ import argparse
 import sys
 from pathlib import Path
 
-__all__ = ["main", "build_parser"]
+from .options import BUILTIN_NAMES
 
-BUILTIN_NAMES = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
+__all__ = ["main", "build_parser", "options_from_args"]
 
 
 def _positive(kind):
@@ -60,8 +61,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--time-range", type=float, nargs=2, metavar=("START", "END"), help="crop the files [s]")
     s.add_argument("--side", choices=("r", "l"), default="r", help="studied hip (r)")
     s.add_argument("--frames", type=_positive(int), default=201, help="frames per built-in motion (201)")
-    s.add_argument("--mass", type=_positive(float), default=None, help="subject mass [kg] (scales the model)")
-    s.add_argument("--height", type=_positive(float), default=None, help="subject height [m] (scales the model)")
+    s.add_argument("--mass", type=_positive(float), default=None,
+                   help="subject mass [kg] (scales masses; with --height also lengths)")
+    s.add_argument("--height", type=_positive(float), default=None,
+                   help="subject height [m] (scales lengths; needs --mass)")
     s.add_argument("--myoleg-paths", action="store_true",
                    help="use MyoLeg's own muscle paths (without the restored Rajagopal hip wrap surfaces)")
     s.add_argument("--rajagopal-glmax", action="store_true",
@@ -109,6 +112,39 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _liner_options(args):
+    from .options import LinerOptions
+
+    return LinerOptions(head_diameter_mm=args.head_diameter_mm, cup_diameter_mm=args.cup_diameter_mm,
+                        liner_thickness_mm=args.liner_thickness_mm, clearance_mm=args.clearance_mm,
+                        cup_inclination_deg=args.cup_inclination_deg, cup_anteversion_deg=args.cup_anteversion_deg,
+                        liner_faces=args.liner_faces)
+
+
+def options_from_args(args: argparse.Namespace):
+    """The frozen options value of a parsed command line (raises :class:`msk.options.OptionError`)."""
+    from . import options as o
+
+    if args.command == "simulate":
+        return o.SimulateOptions(
+            motion=args.motion, kinematics=args.kinematics, grf=args.grf, external_loads=args.external_loads,
+            in_degrees={"auto": None, "yes": True, "no": False}[args.in_degrees],
+            ignore_unknown_coordinates=args.ignore_unknown_coordinates,
+            time_range=None if args.time_range is None else tuple(args.time_range), side=args.side,
+            frames=args.frames, mass=args.mass, height=args.height, myoleg_paths=args.myoleg_paths,
+            rajagopal_glmax=args.rajagopal_glmax, criterion=args.criterion.replace("-", "_"), hip=args.hip,
+            contact=args.liner, liner=_liner_options(args),
+            natural=o.NaturalHipOptions(femoral_head_radius_mm=args.femoral_head_radius_mm, ce_deg=args.ce_deg),
+            out=args.out, overwrite=args.overwrite,
+            replay=o.ReplayOptions(write=args.replay, spawn=args.spawn, connect=args.connect), quiet=args.quiet)
+    if args.command == "liner":
+        return o.LinerRunOptions(forces=args.forces, columns=None if args.columns is None else tuple(args.columns),
+                                 frame=args.frame, body_weight=args.body_weight, side=args.side,
+                                 liner=_liner_options(args), out=args.out, overwrite=args.overwrite, quiet=args.quiet)
+    return o.HipstressOptions(force=args.force, inclination_deg=args.inclination_deg, ce_deg=args.ce_deg,
+                              head_radius_mm=args.head_radius_mm, mass=args.mass)
+
+
 def main(argv: list[str] | None = None) -> int:
     from contact.errors import ContactError
 
@@ -116,24 +152,20 @@ def main(argv: list[str] | None = None) -> int:
 
     parser = build_parser()
     args = parser.parse_args(argv)
-    if args.command == "simulate":
-        if (args.motion is None) == (args.kinematics is None):
-            parser.error("simulate: give either a built-in motion name or --kinematics FILE (not both)")
-        if args.kinematics is None and (args.grf or args.external_loads):
-            parser.error("simulate: --grf/--external-loads go with --kinematics")
-        if (args.grf is None) != (args.external_loads is None):
-            parser.error("simulate: --grf and --external-loads go together (the xml names the --grf columns)")
-        if (args.mass is None) != (args.height is None):
-            parser.error("simulate: --mass and --height go together")
+    try:
+        opts = options_from_args(args)
+    except MskError as exc:
+        print(f"msk {args.command}: error: {exc}", file=sys.stderr)
+        return 2
     from . import app
 
     try:
         if args.command == "simulate":
-            app.run_simulate(args, stream=sys.stdout)
+            app.run_simulate(opts, stream=sys.stdout)
         elif args.command == "liner":
-            app.run_liner(args, stream=sys.stdout)
+            app.run_liner(opts, stream=sys.stdout)
         elif args.command == "hipstress":
-            app.run_hipstress(args, stream=sys.stdout)
+            app.run_hipstress(opts, stream=sys.stdout)
     except (MskError, ContactError) as exc:
         print(f"msk {args.command}: error: {exc}", file=sys.stderr)
         return 2

@@ -1,6 +1,7 @@
 """Reports of a run: summary.json keys, per-frame hip table, contact tables and plots, the printed summary tables.
 
-Consumes the stages' results (duck-typed on their attributes); used by :mod:`msk.app`.
+Consumes the stages' results (duck-typed on their attributes); used by :mod:`msk.app`. The contact summary
+entries come from :mod:`msk.contact_stage`.
 """
 
 from __future__ import annotations
@@ -10,40 +11,13 @@ from typing import TextIO
 
 import numpy as np
 
-__all__ = ["cycle_percent", "peak_frame", "liner_summary", "liner_dict", "write_contact_outputs", "hip_table",
+__all__ = ["cycle_percent", "write_contact_outputs", "hip_table",
            "msk_summary", "print_rows", "print_msk", "print_liner", "print_cartilage"]
 
 
 def cycle_percent(time: np.ndarray) -> np.ndarray:
     span = time[-1] - time[0]
     return 100.0 * (time - time[0]) / span if span > 0 else np.zeros_like(time)
-
-
-def peak_frame(series) -> int:
-    """Frame of the highest peak pressure among converged frames (a FAILED frame's pressures are no equilibrium)."""
-    ok = np.asarray(series.status) == 0
-    if not ok.any():
-        from contact.errors import LoadError
-
-        raise LoadError(f"no frame of the {series.n_frames}-frame contact history reached equilibrium")
-    return int(np.argmax(np.where(ok, series.peak_pressure, -np.inf)))
-
-
-def liner_summary(series, time: np.ndarray, seconds: float) -> dict:
-    """The liner_* keys of summary.json from a ContactSeries (MPa, %, s); peaks over converged frames."""
-    k = peak_frame(series)
-    return {
-        "liner_peak_pressure_mpa": float(series.peak_pressure[k] * 1e-6),
-        "liner_peak_time_s": float(time[k]),
-        "liner_mean_pressure_mpa_at_peak": float(series.mean_pressure[k] * 1e-6),
-        "liner_contact_area_mm2_at_peak": float(series.contact_area[k] * 1e6),
-        "liner_contact_area_pct_at_peak": float(series.contact_fraction[k] * 100.0),
-        "liner_peak_interior_pressure_mpa": float(series.peak_interior[series.status == 0].max(initial=0.0) * 1e-6),
-        "liner_edge_loading_frames": int(np.count_nonzero(series.edge_loading)),
-        "liner_max_residual": float(series.residual.max(initial=0.0)),
-        "liner_failed_frames": [int(i) for i in np.flatnonzero(series.status == 2)],
-        "liner_seconds_per_frame": float(seconds / max(series.n_frames, 1)),
-    }
 
 
 def write_contact_outputs(out: Path, stem: str, time: np.ndarray, series, *, title: str) -> list[Path]:
@@ -65,13 +39,6 @@ def print_rows(stream: TextIO, title: str, rows: list[tuple[str, str]]) -> None:
     for k, v in rows:
         stream.write(f"  {k:<{width}}  {v}\n")
     stream.flush()
-
-
-def liner_dict(geometry, args) -> dict:
-    return {"head_diameter_mm": geometry.head_diameter_mm, "radial_clearance_mm": geometry.radial_clearance_mm,
-            "thickness_mm": geometry.thickness_mm, "cup_outer_diameter_mm": geometry.cup_outer_diameter_mm,
-            "n_faces": int(geometry.n_faces), "cup_inclination_deg": args.cup_inclination_deg,
-            "cup_anteversion_deg": args.cup_anteversion_deg}
 
 
 def print_liner(stream: TextIO, s: dict) -> None:

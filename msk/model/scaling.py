@@ -31,23 +31,24 @@ REFERENCE_HEIGHT_M = 1.70
 
 @dataclass(frozen=True)
 class SubjectScale:
-    """Subject anthropometry. mass_kg: [kg] total mass; height_m: [m] standing height."""
+    """Subject anthropometry. mass_kg: [kg] total mass; height_m: [m] standing height, or None when only the mass
+    is known (OpenSim users often know only that): then masses scale and lengths do not (length ratio 1)."""
 
     mass_kg: float
-    height_m: float
+    height_m: float | None = None
     reference_height_m: float = REFERENCE_HEIGHT_M
 
     def __post_init__(self) -> None:
         if not (np.isfinite(self.mass_kg) and 10.0 <= self.mass_kg <= 300.0):
             raise ValueError(f"mass_kg {self.mass_kg!r} is outside [10, 300] kg")
-        if not (np.isfinite(self.height_m) and 0.8 <= self.height_m <= 2.5):
+        if self.height_m is not None and not (np.isfinite(self.height_m) and 0.8 <= self.height_m <= 2.5):
             raise ValueError(f"height_m {self.height_m!r} is outside [0.8, 2.5] m")
         if not (np.isfinite(self.reference_height_m) and self.reference_height_m > 0):
             raise ValueError(f"reference_height_m must be > 0, got {self.reference_height_m!r}")
 
     @property
     def length_ratio(self) -> float:
-        return self.height_m / self.reference_height_m
+        return 1.0 if self.height_m is None else self.height_m / self.reference_height_m
 
 
 def _is_set(v) -> bool:

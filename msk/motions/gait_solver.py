@@ -97,6 +97,9 @@ SWING_FILLED = ("hip_flexion", "hip_adduction", "knee_angle")
 #: tests/msk/test_motions.py; 0.5 gives r 0.90 for the ankle and 1.0 a hip peak 0.2 BW higher)
 W_H = 0.7
 _FD = 1e-6  # [rad] finite-difference step of the contact-point Jacobian
+#: [rad] the Levenberg-Marquardt iteration stops when no correction coefficient moves by more than this; two
+#: machines whose floating-point rounding differs (BLAS builds) may stop this far apart.
+STEP_TOL = 1e-6
 
 
 def cop_fraction(s) -> np.ndarray:
@@ -573,6 +576,6 @@ def _levenberg_marquardt(st: Stride, x: np.ndarray, iterations: int) -> np.ndarr
             damping *= 10.0
         else:
             break
-        if np.abs(step).max() < 1e-6:
+        if np.abs(step).max() < STEP_TOL:
             break
     return x

@@ -10,7 +10,7 @@ import pytest
 
 from msk.model import default_model
 from msk.motions.gait_curves import gait_pattern
-from msk.motions.gait_solver import StrideSolution, solve_stride
+from msk.motions.gait_solver import STEP_TOL, StrideSolution, solve_stride
 from msk.motions.stride_cache import _file_name, cached_stride, load_stride, save_stride, shipped_dir, stride_key
 
 
@@ -73,7 +73,12 @@ def test_shipped_strides_are_current(fast):
 
 
 def test_shipped_stride_equals_a_fresh_solve():
-    """The shipped file is the solver's output (two code paths agree); the solver is deterministic."""
+    """The shipped file is the solver's output (two code paths agree).
+
+    On the machine that wrote the file the two are bit-identical (the solver is deterministic). Another machine's
+    floating-point rounding (its BLAS build) may make the Levenberg-Marquardt iteration stop elsewhere within its
+    own stopping tolerance, STEP_TOL on every correction coefficient: that is the agreement claimed here (seen
+    between two machines: 5.7e-8 rad)."""
     m, p = default_model(), gait_pattern(False)
     path = shipped_dir() / _file_name(m, p)
     if not path.is_file():
@@ -83,6 +88,6 @@ def test_shipped_stride_equals_a_fresh_solve():
     for f in dataclasses.fields(StrideSolution):
         x, y = getattr(shipped, f.name), getattr(fresh, f.name)
         if isinstance(x, np.ndarray) and x.dtype.kind == "f":
-            np.testing.assert_allclose(x, y, rtol=0, atol=1e-9, err_msg=f.name)
+            np.testing.assert_allclose(x, y, rtol=0, atol=STEP_TOL, err_msg=f.name)
         else:
             assert np.all(x == y), f.name
