@@ -1,8 +1,5 @@
 """msk: musculoskeletal side of the hip-contact pipeline (motion -> model -> ID -> SO -> joint reactions)."""
 
-from .dynamics.inverse_dynamics import JointLoads, inverse_dynamics
-from .dynamics.joint_reaction import HipReaction, JointReactions, KneeReaction, joint_reactions, reaction_maps
-from .dynamics.kinematics import States, states_from_motion
 from .errors import (
     InfeasibleFrameError,
     MotionFormatError,
@@ -11,10 +8,6 @@ from .errors import (
     UnknownCoordinateError,
     UnknownNameError,
 )
-from .io.convert import MYOLEG_COORDINATES, MotionWarning, load_opensim_motion, write_opensim_motion
-from .model import ImplantConfig, MskModel, SubjectScale, build_model, default_model
-from .motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
-from .motions import BUILTIN_MOTIONS, builtin_motion
 
 __all__ = [
     "MskError",
@@ -51,10 +44,22 @@ __all__ = [
     "simulate",
 ]
 
-#: Names whose modules import the static-optimisation solver (casadi): loaded on first use, so that
-#: ``import msk`` stays light and does not depend on casadi's shared libraries.
-_LAZY = {"simulate": ".pipeline", "SimulationResult": ".pipeline",
-         "build_muscle_problem": ".dynamics.muscle_problem"}
+#: Where each public name lives. Nothing is imported up front, so that ``import msk`` (and ``msk --help``) is
+#: instant and loads neither mujoco, scipy nor casadi; a name's module is imported on first use.
+_LAZY = {
+    **{n: ".dynamics.inverse_dynamics" for n in ("JointLoads", "inverse_dynamics")},
+    **{n: ".io.convert" for n in ("MYOLEG_COORDINATES", "MotionWarning", "load_opensim_motion",
+                                  "write_opensim_motion")},
+    **{n: ".dynamics.joint_reaction" for n in ("HipReaction", "JointReactions", "KneeReaction", "joint_reactions",
+                                               "reaction_maps")},
+    **{n: ".dynamics.kinematics" for n in ("States", "states_from_motion")},
+    **{n: ".model" for n in ("ImplantConfig", "MskModel", "build_model", "default_model", "SubjectScale")},
+    **{n: ".motion" for n in ("WORLD_FROM_OPENSIM", "GroundReaction", "Motion")},
+    **{n: ".motions" for n in ("BUILTIN_MOTIONS", "builtin_motion")},
+    "simulate": ".pipeline",
+    "SimulationResult": ".pipeline",
+    "build_muscle_problem": ".dynamics.muscle_problem",
+}
 
 
 def __getattr__(name: str):
@@ -65,3 +70,7 @@ def __getattr__(name: str):
         globals()[name] = value
         return value
     raise AttributeError(f"module 'msk' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

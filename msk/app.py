@@ -202,7 +202,8 @@ def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout) -> dict:
     model = build_run_model(opts)
     motion = load_motion(opts, model)
     progress = TqdmProgress("static optimisation", enabled=not opts.quiet)
-    result = simulate(motion, model=model, side=opts.side, criterion=opts.criterion, progress=progress)
+    result = simulate(motion, model=model, side=opts.side, criterion=opts.criterion,
+                      window=opts.window(motion.time), progress=progress)
     progress.close()
     summary = msk_summary(result)
     summary["source"] = motion.source or motion.name
@@ -285,8 +286,8 @@ def write_replay(path, model, result, series, contact, summary, *, spawn=False, 
     kw = dict(hip_force_inputs(result.hip, bodies))
     scalars = {
         "hip_force_bw/bergmann": 100.0 * result.hip.force_bergmann / result.body_weight,
-        "hip_force_bw/magnitude": result.hip.magnitude_bw,
-        "knee_force_bw/magnitude": result.knee.magnitude_bw,
+        "hip_force_bw/magnitude": result.hip.magnitude_pct_bw,
+        "knee_force_bw/magnitude": result.knee.magnitude_pct_bw,
         "residual/pelvis_force_n": np.linalg.norm(result.residual_force, axis=1),
         **reserve_scalars(result.muscle_solution),
     }

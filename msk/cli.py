@@ -59,6 +59,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--ignore-unknown-coordinates", action="store_true",
                    help="drop --kinematics columns that are no coordinate of the model (default: refuse them)")
     s.add_argument("--time-range", type=float, nargs=2, metavar=("START", "END"), help="crop the files [s]")
+    s.add_argument("--start", type=float, default=None,
+                   help="analysis start time [s] (OpenSim's initial time; default the motion's first frame)")
+    s.add_argument("--end", type=float, default=None,
+                   help="analysis end time [s] (OpenSim's final time; default the motion's last frame)")
     s.add_argument("--side", choices=("r", "l"), default="r", help="studied hip (r)")
     s.add_argument("--frames", type=_positive(int), default=201, help="frames per built-in motion (201)")
     s.add_argument("--mass", type=_positive(float), default=None,
@@ -130,7 +134,8 @@ def options_from_args(args: argparse.Namespace):
             motion=args.motion, kinematics=args.kinematics, grf=args.grf, external_loads=args.external_loads,
             in_degrees={"auto": None, "yes": True, "no": False}[args.in_degrees],
             ignore_unknown_coordinates=args.ignore_unknown_coordinates,
-            time_range=None if args.time_range is None else tuple(args.time_range), side=args.side,
+            time_range=None if args.time_range is None else tuple(args.time_range), start=args.start,
+            end=args.end, side=args.side,
             frames=args.frames, mass=args.mass, height=args.height, myoleg_paths=args.myoleg_paths,
             rajagopal_glmax=args.rajagopal_glmax, criterion=args.criterion.replace("-", "_"), hip=args.hip,
             contact=args.liner, liner=_liner_options(args),

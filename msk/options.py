@@ -101,7 +101,18 @@ class ReplayOptions:
 class SimulateOptions:
     """``msk simulate``: a built-in ``motion`` or OpenSim files (``kinematics``, optional ``grf`` +
     ``external_loads``), the model (subject ``mass``/``height``, path options), the studied ``side``, the SO
-    ``criterion``, the contact model (``hip`` 'tha' or 'natural', ``contact`` off skips it) and the outputs."""
+    ``criterion``, the contact model (``hip`` 'tha' or 'natural', ``contact`` off skips it) and the outputs.
+
+    time_range crops the files on reading; start / end [s] are OpenSim's initial and final time: the analysis
+    window (the kinematics are still differentiated over the whole file; peaks come from inside the window).
+    """
+
+    def window(self, motion_time) -> tuple[float, float] | None:
+        """The analysis window [s] on a motion's time axis (None: the whole motion)."""
+        if self.start is None and self.end is None:
+            return None
+        return (float(motion_time[0]) if self.start is None else self.start,
+                float(motion_time[-1]) if self.end is None else self.end)
 
     motion: str | None = None
     kinematics: Path | None = None
@@ -110,6 +121,8 @@ class SimulateOptions:
     in_degrees: bool | None = None
     ignore_unknown_coordinates: bool = False
     time_range: tuple[float, float] | None = None
+    start: float | None = None
+    end: float | None = None
     side: str = "r"
     frames: int = 201
     mass: float | None = None
@@ -149,6 +162,12 @@ class SimulateOptions:
             _finite_in("subject height [m]", self.height, 1.0, 2.3)
             if self.mass is None:
                 raise OptionError("--height needs --mass (scaling by height alone would change the mass)")
+        for name in ("start", "end"):
+            v = getattr(self, name)
+            if v is not None and not (isinstance(v, int | float) and math.isfinite(v)):
+                raise OptionError(f"--{name} must be a finite time [s], got {v!r}")
+        if self.start is not None and self.end is not None and not self.start < self.end:
+            raise OptionError(f"--start {self.start:g} s must come before --end {self.end:g} s")
         if self.time_range is not None:
             start, end = self.time_range
             if not (math.isfinite(start) and math.isfinite(end) and start < end):

@@ -23,14 +23,27 @@ from .dynamics.joint_reaction import (
     joint_reactions,
     reaction_maps,
 )
-from .dynamics.kinematics import States, states_from_motion
+from .dynamics.kinematics import States, is_periodic, states_from_motion
 from .dynamics.muscle_problem import MuscleProblem, build_muscle_problem
 from .dynamics.static_opt import MuscleSolution, solve_static_optimization
-from .errors import InfeasibleFrameError
+from .errors import InfeasibleFrameError, MotionFormatError
 from .model import MskModel, default_model
-from .motion import Motion
+from .motion import GroundReaction, Motion
 
-__all__ = ["StageTimings", "SimulationResult", "simulate"]
+__all__ = ["StageTimings", "SimulationResult", "simulate", "analysis_frames"]
+
+
+def analysis_frames(time: np.ndarray, window: tuple[float, float], *, source: str = "motion") -> np.ndarray:
+    """Indices of the frames with start <= time <= end (1 ns tolerance); refuses a window holding < 2 frames."""
+    start, end = (float(v) for v in window)
+    if not (np.isfinite(start) and np.isfinite(end) and start < end):
+        raise MotionFormatError(f"analysis window must be START < END [s], got {window}", path=source)
+    t = np.asarray(time, dtype=float)
+    idx = np.flatnonzero((t >= start - 1e-9) & (t <= end + 1e-9))
+    if idx.size < 2:
+        raise MotionFormatError(f"analysis window {start:g}-{end:g} s holds {idx.size} frame(s); the motion spans "
+                                f"{t[0]:g}-{t[-1]:g} s", path=source)
+    return idx
 
 
 @dataclass(frozen=True)
@@ -58,6 +71,8 @@ class SimulationResult:
     body_weight: [N]. residual_force [N] / residual_moment [N m]: (n, 3) world, on the pelvis (from ``loads``).
     reserves: [N m] (n, n_coord) reserve torques used (``muscle_solution.reserves``).
     failed_frames: frame indices where static optimisation failed (their rows are NaN).
+    ground_reactions: the external loads of the analysed frames (world frame); periodic: the frames are one cycle
+    of a periodic motion (the last frame repeats the first).
     """
 
     motion_name: str
@@ -73,6 +88,8 @@ class SimulationResult:
     reactions: JointReactions
     timings: StageTimings
     cycle_percent: np.ndarray | None = None
+    ground_reactions: tuple[GroundReaction, ...] = ()
+    periodic: bool = False
 
     @property
     def residual_force(self) -> np.ndarray:
@@ -104,6 +121,7 @@ def simulate(motion: Motion, *, model: MskModel | None = None, side: str = "r", 
              filter_hz: float | None = None, reserve_torque: float = 1.0, reserve_limit: float | None = None,
              include_joint_damping: bool = False,
              head_radius: float | None = None, solver: str | None = None, raise_on_failure: bool = False,
+             window: tuple[float, float] | None = None,
              progress: Callable[[int, int], None] | None = None) -> SimulationResult:
     """Run the musculoskeletal pipeline on ``motion``.
 
@@ -113,6 +131,9 @@ def simulate(motion: Motion, *, model: MskModel | None = None, side: str = "r", 
     reserve_torque: [N m] reserve actuator strength per coordinate; reserve_limit: [N m] bound on each reserve
         (None: unbounded, so no frame is infeasible) (see :mod:`msk.dynamics.so_problem`).
     head_radius: [m] for the contact point on the head (default: the model's implant head).
+    window: (start, end) [s], OpenSim's initial and final time: the analysis (inverse dynamics onwards) runs on the
+        frames inside it, while the kinematics are differentiated over the whole motion (no end effects at the
+        window's edges). None: every frame.
     progress: ``progress(done, total)`` per static-optimisation frame.
     """
     if side not in ("r", "l"):
@@ -121,6 +142,10 @@ def simulate(motion: Motion, *, model: MskModel | None = None, side: str = "r", 
     clock = _time.perf_counter
     t0 = clock()
     states = states_from_motion(model, motion, filter_hz=filter_hz)
+    periodic = window is None and is_periodic(motion)
+    if window is not None:
+        idx = analysis_frames(motion.time, window, source=motion.source or motion.name)
+        states, motion = states.select(idx), motion.select(idx)
     t1 = clock()
     loads = inverse_dynamics(model, states, motion.ground_reactions)
     t2 = clock()
@@ -142,4 +167,5 @@ def simulate(motion: Motion, *, model: MskModel | None = None, side: str = "r", 
     t6 = clock()
     timings = StageTimings(t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5)
     return SimulationResult(motion.name, motion.time, side, criterion, model.weight, states, loads, problem,
-                            solution, maps, reactions, timings, motion.cycle_percent)
+                            solution, maps, reactions, timings, motion.cycle_percent, motion.ground_reactions,
+                            periodic)

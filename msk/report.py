@@ -11,7 +11,7 @@ from typing import TextIO
 
 import numpy as np
 
-__all__ = ["cycle_percent", "write_contact_outputs", "hip_table",
+__all__ = ["cycle_percent", "write_contact_outputs", "hip_table", "stance_summary",
            "msk_summary", "print_rows", "print_msk", "print_liner", "print_cartilage"]
 
 
@@ -86,13 +86,35 @@ def hip_table(result) -> tuple[list[str], np.ndarray]:
     return list(cols), np.column_stack(list(cols.values()))
 
 
+def stance_summary(result) -> list[dict]:
+    """Per complete stance of the studied foot: heel strike, toe off and the two hip-force peaks (BW, s)."""
+    from .peaks import stance_peaks
+
+    grf = next((g for g in result.ground_reactions if g.body == f"calcn_{result.side}"), None)
+    if grf is None:
+        return []
+    n = result.time.size - 1 if result.periodic else result.time.size  # a cycle's last frame repeats its first
+    hip_bw = result.hip.magnitude / result.body_weight
+    return [s.as_dict() for s in stance_peaks(result.time[:n], hip_bw[:n], grf.force[:n, 2],
+                                              periodic=result.periodic)]
+
+
 def msk_summary(result) -> dict:
-    """The musculoskeletal keys of summary.json (%BW, s, N, N m)."""
+    """The musculoskeletal keys of summary.json: ``_bw`` in multiples of body weight, s, N, N m.
+
+    ``hip_contact_peak_bw`` is the largest hip force over the analysed frames; ``hip_stances`` lists each complete
+    stance of the studied foot with its first and second peak (:mod:`msk.peaks`), and ``hip_first_peak_bw`` /
+    ``hip_second_peak_bw`` are those of the first complete stance (None without one: not a walking trial, or no
+    stance complete inside the window).
+    """
     hip, knee = result.hip, result.knee
-    hip_bw = hip.magnitude_bw
+    hip_bw = hip.magnitude / result.body_weight
     k = int(np.nanargmax(hip_bw))
-    berg = 100.0 * hip.force_bergmann[k] / result.body_weight
+    berg = hip.force_bergmann[k] / result.body_weight
     n = int(result.time.size)
+    knee_bw = np.linalg.norm(knee.force_tibia, axis=1) / result.body_weight
+    stances = stance_summary(result)
+    first = stances[0] if stances else None
     return {
         "motion": result.motion_name,
         "side": result.side,
@@ -103,8 +125,14 @@ def msk_summary(result) -> dict:
         "hip_contact_peak_bw": float(hip_bw[k]),
         "hip_contact_peak_time_s": float(result.time[k]),
         "hip_contact_peak_bergmann_bw": [float(v) for v in berg],
-        "knee_contact_peak_bw": float(np.nanmax(knee.magnitude_bw)),
-        "knee_contact_peak_time_s": float(result.time[int(np.nanargmax(knee.magnitude_bw))]),
+        "hip_stances": stances,
+        "hip_first_peak_bw": None if first is None else first["first_peak_bw"],
+        "hip_first_peak_time_s": None if first is None else first["first_peak_time_s"],
+        "hip_second_peak_bw": None if first is None else first["second_peak_bw"],
+        "hip_second_peak_time_s": None if first is None else first["second_peak_time_s"],
+        "knee_contact_peak_bw": float(np.nanmax(knee_bw)),
+        "knee_contact_peak_time_s": float(result.time[int(np.nanargmax(knee_bw))]),
+        "analysis_window_s": [float(result.time[0]), float(result.time[-1])],
         "max_reserve_nm": float(np.nanmax(np.abs(result.reserves))),
         "max_pelvis_residual_n": float(np.max(np.linalg.norm(result.residual_force, axis=1))),
         "max_pelvis_residual_nm": float(np.max(np.linalg.norm(result.residual_moment, axis=1))),
@@ -115,17 +143,25 @@ def msk_summary(result) -> dict:
 
 
 def print_msk(stream: TextIO, s: dict) -> None:
-    b = s["hip_contact_peak_bergmann_bw"]
-    print_rows(stream, f"Musculoskeletal loads: {s['motion']}, {s['side']} side, {s['n_frames']} frames "
-                        f"(body weight {s['body_weight_n']:.0f} N)", [
-        ("hip contact peak", f"{s['hip_contact_peak_bw']:.0f} %BW at t = {s['hip_contact_peak_time_s']:.3f} s "
+    b = [100.0 * v for v in s["hip_contact_peak_bergmann_bw"]]
+    rows = [
+        ("hip contact peak", f"{100.0 * s['hip_contact_peak_bw']:.0f} %BW at t = {s['hip_contact_peak_time_s']:.3f} s "
                              f"(Bergmann x {b[0]:+.0f}, y {b[1]:+.0f}, z {b[2]:+.0f} %BW)"),
-        ("knee contact peak", f"{s['knee_contact_peak_bw']:.0f} %BW at t = {s['knee_contact_peak_time_s']:.3f} s"),
+    ]
+    for i, st in enumerate(s.get("hip_stances", [])):
+        rows.append((f"stance {i + 1} ({st['heel_strike_s']:.2f}-{st['toe_off_s']:.2f} s)",
+                     f"first peak {100.0 * st['first_peak_bw']:.0f} %BW at {st['first_peak_time_s']:.3f} s, "
+                     f"second {100.0 * st['second_peak_bw']:.0f} %BW at {st['second_peak_time_s']:.3f} s"))
+    rows += [
+        ("knee contact peak", f"{100.0 * s['knee_contact_peak_bw']:.0f} %BW at t = "
+                              f"{s['knee_contact_peak_time_s']:.3f} s"),
         ("max reserve torque", f"{s['max_reserve_nm']:.3g} N m"),
         ("max pelvis residual", f"{s['max_pelvis_residual_n']:.3g} N, {s['max_pelvis_residual_nm']:.3g} N m"),
         ("failed SO frames", f"{s['so_failed_frames'] or 'none'}"),
         ("static optimisation", f"{s['so_seconds_per_frame'] * 1e3:.2f} ms/frame"),
-    ])
+    ]
+    print_rows(stream, f"Musculoskeletal loads: {s['motion']}, {s['side']} side, {s['n_frames']} frames "
+                        f"(body weight {s['body_weight_n']:.0f} N)", rows)
 
 
 def print_cartilage(stream: TextIO, s: dict) -> None:

@@ -97,7 +97,7 @@ def test_main_job_files_agree_with_each_other(trial_run):
     hip = read_csv(out / "hip_contact.csv")
     mag = hip.values[:, hip.names.index("hip_r_force_magnitude")]
     assert hip.time.size == summary["n_frames"]
-    assert summary["hip_contact_peak_bw"] == pytest.approx(100 * mag.max() / summary["body_weight_n"], rel=1e-12)
+    assert summary["hip_contact_peak_bw"] == pytest.approx(mag.max() / summary["body_weight_n"], rel=1e-12)
     # the three frames hold the same vector: equal magnitudes
     for frame in ("in_pelvis", "in_femur", "in_bergmann"):
         cols = [hip.names.index(f"hip_r_on_femur_{frame}_f{a}") for a in "xyz"]

@@ -204,20 +204,20 @@ class HipReaction:
         return np.linalg.norm(self.force_femur, axis=1)
 
     @property
-    def magnitude_bw(self) -> np.ndarray:
-        """[%BW] resultant."""
+    def magnitude_pct_bw(self) -> np.ndarray:
+        """[%BW] resultant (percent of body weight)."""
         return 100.0 * self.magnitude / self.body_weight
 
     @property
-    def force_bergmann_bw(self) -> np.ndarray:
+    def force_bergmann_pct_bw(self) -> np.ndarray:
         return 100.0 * self.force_bergmann / self.body_weight
 
     @property
-    def force_pelvis_bw(self) -> np.ndarray:
+    def force_pelvis_pct_bw(self) -> np.ndarray:
         return 100.0 * self.force_pelvis / self.body_weight
 
     @property
-    def force_femur_bw(self) -> np.ndarray:
+    def force_femur_pct_bw(self) -> np.ndarray:
         return 100.0 * self.force_femur / self.body_weight
 
 
@@ -241,7 +241,7 @@ class KneeReaction:
         _frozen(self, ("force_tibia", "force_world", "compressive", "shear_anterior", "shear_lateral"))
 
     @property
-    def magnitude_bw(self) -> np.ndarray:
+    def magnitude_pct_bw(self) -> np.ndarray:
         return 100.0 * np.linalg.norm(self.force_tibia, axis=1) / self.body_weight
 
 

@@ -67,6 +67,15 @@ class States:
     def n_frames(self) -> int:
         return int(self.time.size)
 
+    def select(self, index) -> States:
+        """Frames ``index`` (slice or integer array) of these states (derivatives as computed on all frames)."""
+        idx = np.arange(self.n_frames)[index]
+        arrays = {name: getattr(self, name)[idx] for name in ("time", "qpos", "qvel", "qacc", "coordinates",
+                                                              "coordinate_vel", "coordinate_acc", "root_vel",
+                                                              "root_acc")}
+        return States(**arrays, coordinate_names=self.coordinate_names,
+                      missing_coordinates=self.missing_coordinates)
+
     @property
     def independent_vel(self) -> np.ndarray:
         """(n, 20) velocities of :attr:`MskModel.dof_names`."""

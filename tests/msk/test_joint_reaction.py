@@ -156,7 +156,7 @@ def test_report_frames(mm, gait_like):
     np.testing.assert_allclose(np.linalg.norm(hr.force_pelvis, axis=1), hr.magnitude)
     np.testing.assert_allclose(hr.force_bergmann, hr.force_femur @ bergmann_from_femur("r").T)
     np.testing.assert_allclose(np.linalg.norm(hr.contact_point_femur, axis=1), 0.016)
-    assert hr.magnitude_bw == pytest.approx(100 * hr.magnitude / mm.weight)
+    assert hr.magnitude_pct_bw == pytest.approx(100 * hr.magnitude / mm.weight)
     assert np.linalg.det(bergmann_from_femur("r")) == pytest.approx(1.0)
     assert np.linalg.det(bergmann_from_femur("l")) == pytest.approx(-1.0)
     # a force pushing the head straight down (femur -y) enters at the top of the head

@@ -332,7 +332,7 @@ def test_gait_centre_of_pressure_on_the_sole(model, slow_walk):
 
 def test_gait_hip_contact_force_peak_physiological(model, slow_walk):
     """Hip contact force peak 2.0-5.0 BW (in vivo 2.5-4 BW, static optimisation ~+1 BW)."""
-    peak_bw = slow_walk[2].hip.magnitude_bw.max() / 100.0
+    peak_bw = slow_walk[2].hip.magnitude_pct_bw.max() / 100.0
     assert 2.0 < peak_bw < 5.0, f"hip {peak_bw:.2f} BW"
 
 
