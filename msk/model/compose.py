@@ -25,7 +25,7 @@ import mujoco
 import numpy as np
 
 from ..errors import UnknownCoordinateError, UnknownNameError
-from .frames import cup_axis_in_pelvis
+from .frames import BERGMANN_P1_IN_FEMUR_R, BERGMANN_P2_IN_FEMUR_R, cup_axis_in_pelvis, landmark_in_femur
 
 __all__ = ["load_myoleg_spec", "build_model", "model_from_xml", "default_model", "MskModel", "ImplantConfig",
            "KneeCoupling", "AnalysisIndex", "knee_coupling", "analysis_index", "subtree_mask", "ROOT_DOF_NAMES",
@@ -116,6 +116,15 @@ def _add_implant_sites(spec: mujoco.MjSpec, implant: ImplantConfig) -> None:
                         size=[implant.head_radius, 0, 0], type=mujoco.mjtGeom.mjGEOM_SPHERE, group=4)
 
 
+def _add_landmark_sites(spec: mujoco.MjSpec) -> None:
+    """Bergmann's shaft-midline landmarks P1/P2 on both femurs (:mod:`msk.model.frames`)."""
+    for side in SIDES:
+        femur = spec.body(f"femur_{side}")
+        for name, point in (("p1", BERGMANN_P1_IN_FEMUR_R), ("p2", BERGMANN_P2_IN_FEMUR_R)):
+            femur.add_site(name=f"bergmann_{name}_{side}", pos=landmark_in_femur(point, side), size=[0.004, 0, 0],
+                           type=mujoco.mjtGeom.mjGEOM_SPHERE, group=4)
+
+
 def _add_reaction_slides(spec: mujoco.MjSpec) -> None:
     for joint, body in SLIDE_JOINTS:
         b = spec.body(body)
@@ -202,6 +211,7 @@ def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool
         add_hip_wrap_surfaces(spec)
     if lai_glmax:  # after the wraps (which pin MyoLeg's length ranges), before scaling (which scales them)
         _lengthen_glmax_tendons(spec)
+    _add_landmark_sites(spec)  # before scaling: landmarks scale with the bone
     if scale is not None:
         from .scaling import scale_spec
 

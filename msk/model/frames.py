@@ -5,11 +5,17 @@ neutral pose aligned with the pelvis frame: x anterior, y superior (from the kne
 the knee centre sits at (0, -0.404, -0.001) m, so y is within 0.2 deg of the hip-knee *mechanical* axis), z right
 (lateral for the right femur, medial for the left).
 
-Bergmann / OrthoLoad femur frame (as used for the in-vivo hip loads): origin at the head centre, +x lateral,
-+y anterior, +z superior. Here +z is the femur body frame's +y axis, i.e. the **mechanical axis** as an
-approximation of the femoral shaft axis (the anatomical shaft axis of OrthoLoad differs by about 5-7 deg in the
-frontal plane; components are affected, the magnitude is not). The left femur is mirrored (x -> -x) so both
-sides read in the right-side convention; a walking peak on the head is roughly (+, -, -large).
+Bergmann / OrthoLoad femur frame (as used for the in-vivo hip loads; Bergmann et al. 2016, PLoS ONE 11:e0155612):
+origin at the head centre, +z superior along the idealised femoral shaft midline, the line through the shaft
+centres P1 (proximal) and P2 (distal), +x lateral (the condylar axis, LFC-MFC = femur body z, made orthogonal to
+z), +y anterior. P1 and P2 (:data:`BERGMANN_P1_IN_FEMUR_R`, :data:`BERGMANN_P2_IN_FEMUR_R`, also sites
+``bergmann_p1_r/l``, ``bergmann_p2_r/l`` on the femurs) are the centres of MyoLeg's femur cross-sections 100 mm
+and 325 mm below the head centre: just distal to the lesser trochanter and just proximal to the condylar flare
+(derived from the bone mesh in tests/msk/test_bergmann_frame.py). This shaft midline is 5.7 deg from the
+hip-knee mechanical axis in the frontal plane (proximal end lateral) and 5.4 deg in the sagittal plane (MyoLeg's
+femur bows anteriorly by about 2 cm at mid-shaft, so its diaphysis leans more than the 2 deg often quoted). The
+left femur is mirrored (x -> -x) so both sides read in the right-side convention; a walking peak on the head is
+roughly (+, -, -large).
 
 Tibia body frame: x anterior, y superior along the tibia long axis, z right.
 """
@@ -18,7 +24,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["bergmann_from_femur", "lateral_sign", "head_contact_point", "cup_axis_in_pelvis", "HEAD_RADIUS_DEFAULT"]
+__all__ = ["bergmann_from_femur", "bergmann_axes", "lateral_sign", "head_contact_point", "cup_axis_in_pelvis",
+           "HEAD_RADIUS_DEFAULT", "BERGMANN_P1_IN_FEMUR_R", "BERGMANN_P2_IN_FEMUR_R", "landmark_in_femur"]
 
 #: [m] femoral head radius used for the contact point when not given (28 mm implant head).
 HEAD_RADIUS_DEFAULT = 0.014
@@ -31,10 +38,37 @@ def lateral_sign(side: str) -> float:
     return 1.0 if side == "r" else -1.0
 
 
+#: [m] Bergmann's shaft-midline landmarks on the right femur, femur body frame (see the module docstring).
+BERGMANN_P1_IN_FEMUR_R = (-0.00159, -0.100, 0.03568)
+BERGMANN_P2_IN_FEMUR_R = (0.01956, -0.325, 0.01309)
+
+
+def landmark_in_femur(point_r, side: str) -> np.ndarray:
+    """[m] a right-femur landmark (3,) on the ``side`` femur (the left is the mirror image in z)."""
+    return np.asarray(point_r, dtype=float) * np.array([1.0, 1.0, lateral_sign(side)])
+
+
+def bergmann_axes(p1: np.ndarray, p2: np.ndarray, side: str) -> np.ndarray:
+    """(3, 3) rows: the Bergmann x (lateral), y (anterior), z (superior, P2 -> P1) axes in the femur frame.
+
+    p1, p2: [m] proximal and distal shaft-midline points in the femur body frame. x is the femur's lateral axis
+    (body z on the right, -z on the left) made orthogonal to z; y completes a right-handed frame on the right and
+    the mirrored (left-handed) frame on the left, so that it points anterior on both sides.
+    """
+    s = lateral_sign(side)
+    z = np.asarray(p1, dtype=float) - np.asarray(p2, dtype=float)
+    z /= np.linalg.norm(z)
+    lateral = np.array([0.0, 0.0, s])
+    x = lateral - (lateral @ z) * z
+    x /= np.linalg.norm(x)
+    y = s * np.cross(z, x)
+    return np.vstack([x, y, z])
+
+
 def bergmann_from_femur(side: str) -> np.ndarray:
     """Rotation (right) or reflection (left, mirrored) taking femur-frame vectors to the Bergmann frame, (3, 3)."""
-    s = lateral_sign(side)
-    return np.array([[0.0, 0.0, s], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    return bergmann_axes(landmark_in_femur(BERGMANN_P1_IN_FEMUR_R, side),
+                         landmark_in_femur(BERGMANN_P2_IN_FEMUR_R, side), side)
 
 
 def head_contact_point(force_on_head: np.ndarray, radius: float = HEAD_RADIUS_DEFAULT) -> np.ndarray:

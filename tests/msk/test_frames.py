@@ -21,13 +21,13 @@ ANTERIOR, SUPERIOR, RIGHT = np.eye(3)
 @pytest.mark.parametrize("side", ["r", "l"])
 def test_bergmann_axes_mean_lateral_anterior_superior(side):
     """Bergmann +x lateral, +y anterior, +z superior, whatever the side (lateral is +z for the right femur, -z for
-    the left); an exact permutation, so the magnitude is unchanged."""
+    the left): each axis within 10 deg of the femur's anatomical direction (the shaft midline leans ~6 deg from the
+    femur body axes), orthonormal, so magnitudes are unchanged."""
     b = bergmann_from_femur(side)
     lateral = RIGHT if side == "r" else -RIGHT
-    np.testing.assert_array_equal(b @ lateral, [1.0, 0.0, 0.0])
-    np.testing.assert_array_equal(b @ ANTERIOR, [0.0, 1.0, 0.0])
-    np.testing.assert_array_equal(b @ SUPERIOR, [0.0, 0.0, 1.0])
-    np.testing.assert_array_equal(np.abs(b) @ np.ones(3), np.ones(3))
+    np.testing.assert_allclose(b @ b.T, np.eye(3), atol=1e-15)
+    for row, direction in zip(b, (lateral, ANTERIOR, SUPERIOR)):
+        assert row @ direction > np.cos(np.radians(10.0))
 
 
 def test_left_mirror_image_reads_like_the_right():
