@@ -15,7 +15,7 @@ from typing import TextIO
 
 import numpy as np
 
-from .errors import MotionFormatError, MskError, OutputExistsError
+from .errors import MotionFormatError, MskError
 from .options import HipstressOptions, LinerRunOptions, SimulateOptions
 from .report import (
     cycle_percent,
@@ -29,20 +29,8 @@ from .report import (
 
 GRAVITY = 9.81  # [m/s^2], as in MyoLeg (opt.gravity)
 
-__all__ = ["prepare_output_dir", "TqdmProgress", "read_force_history", "load_motion", "build_run_model",
+__all__ = ["check_inputs", "TqdmProgress", "read_force_history", "load_motion", "build_run_model",
            "write_replay", "run_simulate", "run_liner", "run_hipstress"]
-
-
-def prepare_output_dir(path: Path, *, overwrite: bool) -> Path:
-    """Create ``path``; refuse a non-empty existing folder unless ``overwrite`` (then files are replaced)."""
-    path = Path(path)
-    if path.exists() and not path.is_dir():
-        raise OutputExistsError(f"output path {path} exists and is not a folder")
-    if path.is_dir() and any(p for p in path.iterdir() if not p.name.startswith(".")) and not overwrite:
-        raise OutputExistsError(f"output folder {path} is not empty; pass --overwrite to replace its results "
-                                "or choose another --out")
-    path.mkdir(parents=True, exist_ok=True)
-    return path
 
 
 class TqdmProgress:
@@ -112,13 +100,23 @@ def read_force_history(path: Path, columns=None) -> tuple[np.ndarray, np.ndarray
 
 def run_liner(opts: LinerRunOptions, *, stream: TextIO = sys.stdout) -> dict:
     """``msk liner``: liner contact from a force history file; writes liner_contact.{csv,sto,png}, summary.json."""
-    from .contact_stage import liner_entry, liner_stage, liner_summary
-    from .record.tables import write_summary_json
+    from .result_set import check_output_dir, staged_result_set
 
+    check_output_dir(opts.out, overwrite=opts.overwrite)
     time, force, cols = read_force_history(opts.forces, opts.columns)
     if opts.body_weight is not None:
         force = force * (opts.body_weight / 100.0)
-    out = prepare_output_dir(opts.out, overwrite=opts.overwrite)
+    with staged_result_set(opts.out, overwrite=opts.overwrite) as out:
+        summary = _liner_into(opts, out, time, force, cols)
+    print_liner(stream, summary)
+    stream.write(f"\nwrote {opts.out}/liner_contact.csv, .sto, .png and summary.json\n")
+    return summary
+
+
+def _liner_into(opts: LinerRunOptions, out: Path, time: np.ndarray, force: np.ndarray, cols) -> dict:
+    from .contact_stage import liner_entry, liner_stage, liner_summary
+    from .record.tables import write_summary_json
+
     progress = TqdmProgress("liner contact", enabled=not opts.quiet)
     if opts.frame == "pelvis":
         stage = liner_stage(force, time, opts.liner, opts.side, progress=progress)
@@ -138,8 +136,6 @@ def run_liner(opts: LinerRunOptions, *, stream: TextIO = sys.stdout) -> dict:
                "n_frames": int(time.size), "liner": liner_info, **liner_summary_entries}
     write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
     write_summary_json(out / "summary.json", summary)
-    print_liner(stream, summary)
-    stream.write(f"\nwrote {out}/liner_contact.csv, .sto, .png and summary.json\n")
     return summary
 
 
@@ -186,21 +182,57 @@ def _model_entry(model) -> dict:
             "height_m": None if scale is None else scale.height_m}
 
 
+def check_inputs(opts: SimulateOptions) -> None:
+    """Every input file of the options exists and is a file (before any model is built)."""
+    for label, path in (("--kinematics", opts.kinematics), ("--grf", opts.grf),
+                        ("--external-loads", opts.external_loads)):
+        if path is not None and not Path(path).is_file():
+            raise MotionFormatError(f"{label} file not found" if not Path(path).exists()
+                                    else f"{label} is not a file", path=str(path))
+
+
+#: files a run writes to give the simulated case back in OpenSim's formats
+MOTION_FILE, GRF_FILE, EXTERNAL_LOADS_FILE = "motion.mot", "grf.mot", "external_loads.xml"
+
+
 def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout) -> dict:
-    """``msk simulate``: the main job. Writes hip_contact.{sto,csv,png}, contact tables, summary.json, replay.rrd."""
-    from .pipeline import simulate
-    from .record.plots import plot_hip_force
-    from .record.tables import write_csv, write_sto, write_summary_json
+    """``msk simulate``: the main job. Writes, as one result set (:mod:`msk.result_set`): hip_contact.{sto,csv,png},
+    the contact tables, summary.json, replay.rrd, and the simulated motion as OpenSim files (motion.mot in degrees,
+    grf.mot + external_loads.xml) that re-run the same case here or in OpenSim."""
+    from .result_set import check_output_dir, staged_result_set
 
     t_start = time_module.perf_counter()
-    viewer_error = None
-    out = prepare_output_dir(opts.out, overwrite=opts.overwrite)
+    check_output_dir(opts.out, overwrite=opts.overwrite)
+    check_inputs(opts)
     if opts.replay.connect:  # fail before the run, not after it
         from .record.rerun_log import check_viewer
 
         check_viewer(opts.replay.connect)
+    with staged_result_set(opts.out, overwrite=opts.overwrite) as out:
+        summary, viewer_error = _simulate_into(opts, out, t_start)
+    print_msk(stream, summary)
+    if "liner_peak_pressure_mpa" in summary:
+        print_liner(stream, summary)
+    if "cartilage_peak_pressure_mpa" in summary:
+        print_cartilage(stream, summary)
+    stream.write(f"\nwrote results to {opts.out}/ in {summary['wall_seconds']:.1f} s\n")
+    if viewer_error is not None:
+        raise viewer_error
+    return summary
+
+
+def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
+    from .io.convert import write_opensim_motion
+    from .pipeline import simulate
+    from .record.plots import plot_hip_force
+    from .record.tables import write_csv, write_sto, write_summary_json
+
+    viewer_error = None
     model = build_run_model(opts)
     motion = load_motion(opts, model)
+    with_grf = bool(motion.ground_reactions)
+    write_opensim_motion(motion, out / MOTION_FILE, grf_path=out / GRF_FILE if with_grf else None,
+                         external_loads_path=out / EXTERNAL_LOADS_FILE if with_grf else None, precision=17)
     progress = TqdmProgress("static optimisation", enabled=not opts.quiet)
     result = simulate(motion, model=model, side=opts.side, criterion=opts.criterion,
                       window=opts.window(motion.time), progress=progress)
@@ -236,15 +268,7 @@ def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout) -> dict:
         summary["replay_seconds"] = time_module.perf_counter() - t0
     summary["wall_seconds"] = time_module.perf_counter() - t_start
     write_summary_json(out / "summary.json", summary)
-    print_msk(stream, summary)
-    if "liner_peak_pressure_mpa" in summary:
-        print_liner(stream, summary)
-    if "cartilage_peak_pressure_mpa" in summary:
-        print_cartilage(stream, summary)
-    stream.write(f"\nwrote results to {out}/ in {summary['wall_seconds']:.1f} s\n")
-    if viewer_error is not None:
-        raise viewer_error
-    return summary
+    return summary, viewer_error
 
 
 def _contact(opts: SimulateOptions, model, result, out: Path):

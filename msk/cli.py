@@ -150,6 +150,16 @@ def options_from_args(args: argparse.Namespace):
                               head_radius_mm=args.head_radius_mm, mass=args.mass)
 
 
+def _left_behind(opts) -> str:
+    """What an interrupted run left in its output folder (the result set is renamed into place only when whole)."""
+    out = getattr(opts, "out", None)
+    if out is None:
+        return "nothing was written"
+    if Path(out).is_dir() and any(Path(out).iterdir()):
+        return f"{out} holds the previous results, untouched"
+    return f"no results were written to {out}"
+
+
 def main(argv: list[str] | None = None) -> int:
     from contact.errors import ContactError
 
@@ -175,7 +185,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"msk {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"msk {args.command}: interrupted; no partial result files were left", file=sys.stderr)
+        print(f"msk {args.command}: interrupted; {_left_behind(opts)}", file=sys.stderr)
         return 130
     return 0
 

@@ -144,9 +144,40 @@ def test_interrupted_run_leaves_no_partial_files(tmp_path, monkeypatch, referenc
             "--time-range", "0.6", "0.7", "--out", str(out), "--quiet", *SMALL_LINER]
     with pytest.warns(UserWarning, match="dropped"):
         assert main(args) == 130
-    names = sorted(p.name for p in out.iterdir())
-    assert "replay.rrd" not in names and "summary.json" not in names
-    assert not [n for n in names if "part" in n], names
+    assert not out.exists(), "an interrupted first run leaves no result folder"
+    assert not list(tmp_path.iterdir()), f"hidden parts left behind: {list(tmp_path.iterdir())}"
+
+
+def test_interrupted_overwrite_keeps_the_previous_result_set(tmp_path, monkeypatch, reference_dir, capsys):
+    """A finished run, then an --overwrite run killed in its replay stage: the folder holds exactly the first run's
+    files, byte for byte; a finished --overwrite --no-liner --no-replay run then replaces the set as a whole."""
+    import msk.record as record
+
+    r = reference_dir / "subject01_walk"
+    out = tmp_path / "out"
+    args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
+            "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
+            "--time-range", "0.6", "0.7", "--out", str(out), "--quiet", *SMALL_LINER]
+    with pytest.warns(UserWarning, match="dropped"):
+        assert main(args) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert {"summary.json", "liner_contact.csv", "replay.rrd", "motion.mot"} <= set(before)
+
+    def interrupted(*a, **k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(record, "record_replay", interrupted)
+    capsys.readouterr()
+    with pytest.warns(UserWarning, match="dropped"):
+        assert main([*args, "--overwrite", "--criterion", "min-hip-force"]) == 130
+    assert "holds the previous results, untouched" in capsys.readouterr().err
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
+    monkeypatch.undo()
+    with pytest.warns(UserWarning, match="dropped"):
+        assert main([*args, "--overwrite", "--no-liner", "--no-replay"]) == 0
+    names = {p.name for p in out.iterdir()}
+    assert "summary.json" in names and not names & {"liner_contact.csv", "replay.rrd"}
 
 
 def test_natural_hip_run_reports_cartilage_and_analytic_model(tmp_path, reference_dir):
@@ -183,7 +214,7 @@ def test_unreachable_viewer_fails_clearly_before_the_run(tmp_path, reference_dir
             "--time-range", "0.6", "0.65", "--out", str(out), "--quiet", *SMALL_LINER, "--connect", "127.0.0.1:9"]
     assert main(args) == 2
     assert "no rerun viewer is listening at 127.0.0.1:9" in capsys.readouterr().err
-    assert not any(out.iterdir())
+    assert not out.exists()
 
 
 def test_model_options_reach_the_model_and_the_summary(tmp_path, reference_dir):

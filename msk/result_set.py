@@ -1,0 +1,95 @@
+"""One run, one complete result set: a run writes into a hidden folder beside ``--out`` and renames it into place
+when everything is written.
+
+* Success: the new folder replaces ``--out`` as a whole (with ``overwrite``, the previous set is moved aside first
+  and deleted after the rename), so no file of an earlier run survives next to the new ones.
+* Failure or interruption (an exception, Ctrl-C): the hidden folder is deleted; ``--out`` holds the previous set
+  untouched, or does not exist. :class:`RunAborted` text says which.
+* Hidden folders left by a run that was killed (SIGKILL, power loss) are named ``.<out>.part-*`` beside ``--out``;
+  :func:`stale_parts` lists them and the next run removes those older than an hour and reports the others.
+
+Checks that need no work (the folder is writable, not a file, not a non-empty folder without ``overwrite``) run in
+:func:`check_output_dir`, before any model is built.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import tempfile
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+from .errors import OutputExistsError
+
+__all__ = ["check_output_dir", "staged_result_set", "stale_parts", "STALE_AFTER_S"]
+
+#: [s] a hidden part folder older than this is from a killed run and is removed by the next run into that folder.
+STALE_AFTER_S = 3600.0
+
+
+def _parts_prefix(out: Path) -> str:
+    return f".{out.name}.part-"
+
+
+def stale_parts(out: Path) -> list[Path]:
+    """Hidden part folders of earlier runs into ``out`` (beside it)."""
+    out = Path(out)
+    if not out.parent.is_dir():
+        return []
+    return sorted(p for p in out.parent.iterdir() if p.name.startswith(_parts_prefix(out)) and p.is_dir())
+
+
+def check_output_dir(out: Path, *, overwrite: bool) -> Path:
+    """Refuse an output path that cannot take the run's results, before any work: a file, a non-empty folder
+    without ``overwrite``, or a parent folder that cannot be written. Nothing is created."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise OutputExistsError(f"output path {out} exists and is not a folder")
+    if out.is_dir() and any(out.iterdir()) and not overwrite:
+        raise OutputExistsError(f"output folder {out} is not empty; pass --overwrite to replace its results "
+                                "or choose another --out")
+    parent = out.resolve().parent
+    existing = parent
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
+        raise OutputExistsError(f"cannot write the output folder {out}: {existing} is not a writable folder")
+    if out.is_dir() and overwrite and not os.access(out, os.W_OK | os.X_OK):
+        raise OutputExistsError(f"cannot replace the output folder {out}: it is not writable")
+    return out
+
+
+@contextlib.contextmanager
+def staged_result_set(out: Path, *, overwrite: bool) -> Iterator[Path]:
+    """Yield a hidden folder beside ``out`` to write the whole result set into; on success it becomes ``out``."""
+    out = Path(out)
+    check_output_dir(out, overwrite=overwrite)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    now = time.time()
+    for old in stale_parts(out):
+        with contextlib.suppress(OSError):
+            if now - old.stat().st_mtime > STALE_AFTER_S:
+                shutil.rmtree(old)
+    stage = Path(tempfile.mkdtemp(prefix=_parts_prefix(out), dir=out.parent))
+    try:
+        yield stage
+        os.chmod(stage, 0o777 & ~_umask())  # mkdtemp makes 0700; give the folder the mode mkdir would
+        if out.exists():
+            aside = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+            os.replace(out, aside / out.name)
+            os.replace(stage, out)
+            shutil.rmtree(aside, ignore_errors=True)
+        else:
+            os.replace(stage, out)
+    except BaseException:
+        shutil.rmtree(stage, ignore_errors=True)
+        raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
