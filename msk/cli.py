@@ -16,6 +16,15 @@ from .options import BUILTIN_NAMES
 __all__ = ["main", "build_parser", "options_from_args"]
 
 
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("hipcontact")
+    except PackageNotFoundError:  # running from a source tree that is not installed
+        return "unknown (not installed)"
+
+
 def _positive(kind):
     def parse(text: str):
         value = kind(text)
@@ -45,6 +54,7 @@ def _add_output_args(p: argparse.ArgumentParser, default_out: str) -> None:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="msk", description="Hip contact biomechanics: motion -> muscle forces -> "
                                 "hip contact force -> liner / cartilage pressure.")
+    p.add_argument("--version", action="version", version=f"msk (hipcontact) {_version()}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     s = sub.add_parser("simulate", help="run the whole chain on a built-in motion or OpenSim files",
@@ -161,17 +171,25 @@ def _left_behind(opts) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from contact.errors import ContactError
-
-    from .errors import MskError
-
     parser = build_parser()
     args = parser.parse_args(argv)
+    try:
+        return _run(args)
+    except KeyboardInterrupt:  # Ctrl-C while starting up (imports, checks): nothing was written yet
+        print(f"msk {args.command}: interrupted while starting; nothing was written", file=sys.stderr)
+        return 130
+
+
+def _run(args: argparse.Namespace) -> int:
+    from .errors import MskError
+
     try:
         opts = options_from_args(args)
     except MskError as exc:
         print(f"msk {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    from contact.errors import ContactError
+
     from . import app
 
     try:
@@ -183,6 +201,11 @@ def main(argv: list[str] | None = None) -> int:
             app.run_hipstress(opts, stream=sys.stdout)
     except (MskError, ContactError) as exc:
         print(f"msk {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except OSError as exc:  # a full disk, a file-size limit, a folder made read-only during the run
+        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+        print(f"msk {args.command}: error: could not write the results{where}: {exc.strerror or exc}; "
+              f"{_left_behind(opts)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"msk {args.command}: interrupted; {_left_behind(opts)}", file=sys.stderr)

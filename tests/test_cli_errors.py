@@ -1,0 +1,88 @@
+"""Bad options and inputs: exit status 2, one line on stderr naming the problem, no traceback, nothing written.
+
+Every case here is refused before any model is built (the options value and the output/input checks run first).
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+
+from msk.cli import main
+
+CASES = [
+    (["--cup-inclination-deg", "400"], "cup inclination"),
+    (["--cup-inclination-deg", "nan"], "cup inclination"),
+    (["--cup-anteversion-deg", "-120"], "cup anteversion"),
+    (["--head-diameter-mm", "60"], "does not fit"),
+    (["--clearance-mm", "-1"], "radial clearance"),
+    (["--hip", "natural", "--ce-deg", "200"], "centre-edge angle"),
+    (["--frames", "3"], "at least 8 frames"),
+    (["--mass", "5"], "subject mass"),
+    (["--height", "1.8"], "--height needs --mass"),
+    (["--start", "2", "--end", "1"], "must come before"),
+]
+
+
+@pytest.mark.parametrize(("extra", "message"), CASES, ids=[" ".join(c[0]) for c in CASES])
+def test_bad_option_is_one_line_and_writes_nothing(tmp_path, capsys, extra, message):
+    out = tmp_path / "out"
+    assert main(["simulate", "gait", "--out", str(out), "--quiet", *extra]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and err.startswith("msk simulate: error:") and "\n" not in err, err
+    assert "Traceback" not in err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("extra", [["--side", "x"], ["--criterion", "fastest"], ["--hip", "metal"]])
+def test_unknown_choices_are_refused_by_the_parser(tmp_path, capsys, extra):
+    with pytest.raises(SystemExit) as exc:
+        main(["simulate", "gait", "--out", str(tmp_path / "out"), *extra])
+    assert exc.value.code == 2
+    assert "invalid choice" in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
+
+
+def test_out_that_is_a_file_is_refused(tmp_path, capsys):
+    target = tmp_path / "results.txt"
+    target.write_text("not a folder")
+    assert main(["simulate", "gait", "--out", str(target), "--quiet"]) == 2
+    assert "is not a folder" in capsys.readouterr().err
+    assert target.read_text() == "not a folder"
+
+
+def test_read_only_out_is_refused(tmp_path, capsys):
+    parent = tmp_path / "locked"
+    parent.mkdir()
+    parent.chmod(0o555)
+    try:
+        probe = parent / "probe"
+        try:
+            probe.mkdir()
+        except PermissionError:
+            pass
+        else:  # this user (root) writes through the mode bits: the case cannot be made here
+            probe.rmdir()
+            pytest.skip("the test user can write into a read-only folder (root)")
+        assert main(["simulate", "gait", "--out", str(parent / "out"), "--quiet"]) == 2
+        assert "not a writable folder" in capsys.readouterr().err
+    finally:
+        parent.chmod(0o755)
+
+
+def test_missing_input_file_is_named_before_any_work(tmp_path, capsys):
+    missing = tmp_path / "nope.mot"
+    assert main(["simulate", "--kinematics", str(missing), "--out", str(tmp_path / "out"), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert str(missing) in err and "not found" in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_non_empty_out_needs_overwrite(tmp_path, capsys):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / ".hidden").write_text("a dotfile counts")
+    assert main(["simulate", "gait", "--out", str(out), "--quiet"]) == 2
+    assert "--overwrite" in capsys.readouterr().err
+    assert sorted(os.listdir(out)) == [".hidden"]
