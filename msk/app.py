@@ -195,13 +195,17 @@ def check_inputs(opts: SimulateOptions) -> None:
 MOTION_FILE, GRF_FILE, EXTERNAL_LOADS_FILE = "motion.mot", "grf.mot", "external_loads.xml"
 
 
-def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout) -> dict:
+def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout, started: float | None = None) -> dict:
     """``msk simulate``: the main job. Writes, as one result set (:mod:`msk.result_set`): hip_contact.{sto,csv,png},
     the contact tables, summary.json, replay.rrd, and the simulated motion as OpenSim files (motion.mot in degrees,
-    grf.mot + external_loads.xml) that re-run the same case here or in OpenSim."""
+    grf.mot + external_loads.xml) that re-run the same case here or in OpenSim.
+
+    started: ``time.perf_counter()`` when the command started (the CLI passes its own start, so that the reported
+    wall time includes imports and the model build); default now.
+    """
     from .result_set import check_output_dir, staged_result_set
 
-    t_start = time_module.perf_counter()
+    t_start = time_module.perf_counter() if started is None else started
     check_output_dir(opts.out, overwrite=opts.overwrite)
     check_inputs(opts)
     if opts.replay.connect:  # fail before the run, not after it
@@ -227,16 +231,27 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
     from .record.plots import plot_hip_force
     from .record.tables import write_csv, write_sto, write_summary_json
 
+    clock = time_module.perf_counter
+    stages = {"start_up": clock() - t_start}  # [s] imports and checks before the work
     viewer_error = None
+    t0 = clock()
     model = build_run_model(opts)
+    stages["model"] = clock() - t0
+    t0 = clock()
     motion = load_motion(opts, model)
+    stages["motion"] = clock() - t0
+    t0 = clock()
     with_grf = bool(motion.ground_reactions)
     write_opensim_motion(motion, out / MOTION_FILE, grf_path=out / GRF_FILE if with_grf else None,
                          external_loads_path=out / EXTERNAL_LOADS_FILE if with_grf else None, precision=17)
+    t_files = clock() - t0
     progress = TqdmProgress("static optimisation", enabled=not opts.quiet)
+    t0 = clock()
     result = simulate(motion, model=model, side=opts.side, criterion=opts.criterion,
                       window=opts.window(motion.time), progress=progress)
+    stages["musculoskeletal"] = clock() - t0
     progress.close()
+    t0 = clock()
     summary = msk_summary(result)
     summary["source"] = motion.source or motion.name
     summary["model"] = _model_entry(model)
@@ -250,9 +265,12 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
     plot_hip_force(out / "hip_contact.png", cycle, 100.0 * hip.force_bergmann / result.body_weight,
                    frame_label="Bergmann/OrthoLoad", title=f"Hip contact force, {motion.name}, {opts.side}")
 
+    t_files += clock() - t0
     stage = None
     if opts.contact:
+        t0 = clock()
         stage = _contact(opts, model, result, out)
+        stages["contact"] = clock() - t0
         summary.update(stage.summary)
 
     if opts.replay.wanted:
@@ -265,8 +283,11 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
         except MskError as exc:  # the viewer could not be reached: keep the files, report it, fail at the end
             viewer_error = exc
             summary["viewer_error"] = str(exc)
-        summary["replay_seconds"] = time_module.perf_counter() - t0
+        summary["replay_seconds"] = stages["replay"] = time_module.perf_counter() - t0
+    t0 = clock()
     summary["wall_seconds"] = time_module.perf_counter() - t_start
+    stages["files"] = t_files + (clock() - t0)
+    summary["stage_seconds"] = stages
     write_summary_json(out / "summary.json", summary)
     return summary, viewer_error
 

@@ -9,9 +9,12 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 from pathlib import Path
 
 from .options import BUILTIN_NAMES
+
+_STARTED = time.perf_counter()  # the command's start: reported wall times include the imports that follow
 
 __all__ = ["main", "build_parser", "options_from_args"]
 
@@ -194,7 +197,7 @@ def _run(args: argparse.Namespace) -> int:
 
     try:
         if args.command == "simulate":
-            app.run_simulate(opts, stream=sys.stdout)
+            app.run_simulate(opts, stream=sys.stdout, started=_STARTED)
         elif args.command == "liner":
             app.run_liner(opts, stream=sys.stdout)
         elif args.command == "hipstress":
