@@ -103,17 +103,20 @@ def run_liner(opts: LinerRunOptions, *, stream: TextIO = sys.stdout) -> dict:
     from .result_set import check_output_dir, staged_result_set
 
     check_output_dir(opts.out, overwrite=opts.overwrite)
+    from .plausibility import check_force_history
+
     time, force, cols = read_force_history(opts.forces, opts.columns)
     if opts.body_weight is not None:
         force = force * (opts.body_weight / 100.0)
+    notes = check_force_history(force, source=str(opts.forces), body_weight_n=opts.body_weight)
     with staged_result_set(opts.out, overwrite=opts.overwrite) as out:
-        summary = _liner_into(opts, out, time, force, cols)
+        summary = _liner_into(opts, out, time, force, cols, notes)
     print_liner(stream, summary)
     stream.write(f"\nwrote {opts.out}/liner_contact.csv, .sto, .png and summary.json\n")
     return summary
 
 
-def _liner_into(opts: LinerRunOptions, out: Path, time: np.ndarray, force: np.ndarray, cols) -> dict:
+def _liner_into(opts: LinerRunOptions, out: Path, time: np.ndarray, force: np.ndarray, cols, notes) -> dict:
     from .contact_stage import liner_entry, liner_stage, liner_summary
     from .record.tables import write_summary_json
 
@@ -133,7 +136,7 @@ def _liner_into(opts: LinerRunOptions, out: Path, time: np.ndarray, force: np.nd
     progress.close()
     liner_info = liner_summary_entries.pop("liner")
     summary = {"source": str(opts.forces), "force_columns": list(cols), "force_frame": opts.frame,
-               "n_frames": int(time.size), "liner": liner_info, **liner_summary_entries}
+               "n_frames": int(time.size), "liner": liner_info, "notes": list(notes), **liner_summary_entries}
     write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
     write_summary_json(out / "summary.json", summary)
     return summary

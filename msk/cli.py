@@ -174,13 +174,23 @@ def _left_behind(opts) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
+    import warnings
+
     parser = build_parser()
     args = parser.parse_args(argv)
+
+    def one_line(message, category, filename, lineno, file=None, line=None):
+        print(f"msk {args.command}: warning: {message}", file=sys.stderr if file is None else file)
+
+    previous = warnings.showwarning
+    warnings.showwarning = one_line  # notes on the input are messages for the user, not code locations
     try:
         return _run(args)
     except KeyboardInterrupt:  # Ctrl-C while starting up (imports, checks): nothing was written yet
         print(f"msk {args.command}: interrupted while starting; nothing was written", file=sys.stderr)
         return 130
+    finally:
+        warnings.showwarning = previous
 
 
 def _run(args: argparse.Namespace) -> int:
