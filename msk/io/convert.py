@@ -26,8 +26,14 @@ from scipy.spatial.transform import Rotation
 from ..errors import MotionFormatError
 from ..motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
 from ..signal import GRF_CUTOFF_HZ, KINEMATICS_CUTOFF_HZ, lowpass, sample_rate_hz
-from .external_loads import ExternalForceSpec, ExternalLoadsSpec, read_external_loads, write_external_loads
-from .opensim import OpenSimTable, read_opensim_table, write_opensim_table
+from .external_loads import (
+    ExternalForceSpec,
+    ExternalLoadsSpec,
+    identifier_columns,
+    read_external_loads,
+    write_external_loads,
+)
+from .opensim import MotionWarning, OpenSimTable, read_opensim_table, write_opensim_table
 
 __all__ = [
     "MotionWarning",
@@ -71,10 +77,6 @@ KNOWN_ABSENT_COORDINATES = frozenset(
 #: |angle| above this [rad] is no human joint angle: the file is in degrees (or corrupt).
 _MAX_ANGLE_RAD = 3.5
 _UNBOUNDED = ("pelvis_rotation",)  # heading: any value is possible when the subject turns
-
-
-class MotionWarning(UserWarning):
-    """A motion file was imported with columns dropped or model coordinates missing (listed in the message)."""
 
 
 def _is_translation(label: str) -> bool:
@@ -142,18 +144,34 @@ def _angles_to_rad(table: OpenSimTable, in_degrees: bool | None, check: list[str
 
 def _plain_labels(table: OpenSimTable) -> OpenSimTable:
     """OpenSim 4 state tables label columns ``/jointset/hip_r/hip_flexion_r/value``: keep the ``value`` columns
-    under their coordinate names, drop ``speed`` and other state variables."""
+    under their coordinate names (``hip_flexion_r``). Coordinate speeds (``.../speed``) and every other state path
+    (muscle ``/forceset/soleus_r/activation``, fibre lengths ...) are ignored, each kind said once in a
+    :class:`MotionWarning`. Labels without a leading ``/`` are kept as they are."""
     if not any(s.startswith("/") for s in table.labels):
         return table
-    keep, names = [], []
+    keep, names, speeds, others = [], [], [], []
     for j, s in enumerate(table.labels):
         parts = s.strip("/").split("/")
         if not s.startswith("/"):
             keep.append(j)
             names.append(s)
-        elif len(parts) >= 2 and parts[-1] == "value":
+        elif len(parts) >= 3 and parts[-1] == "value":  # /jointset/<joint>/<coordinate>/value
             keep.append(j)
             names.append(parts[-2])
+        elif len(parts) >= 3 and parts[-1] == "speed":
+            speeds.append(s)
+        else:
+            others.append(s)
+    notes = []
+    if speeds:
+        notes.append(f"ignored {len(speeds)} coordinate speed column(s) (.../speed; speeds are recomputed from the "
+                     f"filtered coordinates), e.g. {speeds[0]}")
+    if others:
+        shown = ", ".join(others[:5]) + (f" ... ({len(others) - 5} more)" if len(others) > 5 else "")
+        notes.append(f"ignored {len(others)} state column(s) that are not coordinate values: {shown}")
+    if notes:
+        warnings.warn(f"{table.path or 'kinematics'}: OpenSim 4 state labels read as coordinate names "
+                      f"(/jointset/<joint>/<coordinate>/value); " + "; ".join(notes), MotionWarning, stacklevel=4)
     return OpenSimTable(table.time, tuple(names), table.data[:, keep], table.in_degrees, table.header, table.name,
                         table.comments, table.path, table.first_data_line)
 
@@ -178,15 +196,26 @@ def _check_ranges(table: OpenSimTable, data: np.ndarray, labels: list[str], rang
             "(coordinate_ranges=None skips this check)", path=table.path, line=table.line_of_row(k), column=label)
 
 
-def _xyz(table: OpenSimTable, cols, spec: ExternalForceSpec, kind: str, xml: str | None) -> np.ndarray:
-    missing = [c for c in cols if not table.has(c)]
-    if missing:
-        ident = {"force": spec.force_identifier, "point": spec.point_identifier,
-                 "torque": spec.torque_identifier}[kind]
+def _xyz(table: OpenSimTable, spec: ExternalForceSpec, kind: str, xml: str | None) -> np.ndarray:
+    """The (n, 3) columns of one identifier, found by OpenSim's prefix rule (:func:`identifier_columns`)."""
+    ident = {"force": spec.force_identifier, "point": spec.point_identifier, "torque": spec.torque_identifier}[kind]
+    found = identifier_columns(("time", *table.labels), ident)
+    data_file = table.path or "the GRF table"
+    if len(found) != 3 or "time" in found:
+        if not found:
+            detail = f"no column starts with it; columns are: {', '.join(table.labels)}"
+        else:
+            detail = f"the column(s) starting with it are {list(found)}"
         raise MotionFormatError(
-            f"ExternalForce {spec.name!r} names {kind}_identifier {ident!r}, but {table.path or 'the GRF table'} "
-            f"has no column(s) {missing}; available columns: {', '.join(table.labels)}", path=xml)
-    return np.column_stack([table.column(c) for c in cols])
+            f"ExternalForce {spec.name!r}: {kind}_identifier {ident!r} must match exactly three columns of "
+            f"{data_file} (x, y, z: every label that starts with the identifier, OpenSim's rule), but {detail}",
+            path=xml)
+    rest = [c[len(ident):].lower() for c in found]
+    if not all(r.endswith(a) for r, a in zip(rest, "xyz")):
+        warnings.warn(f"{xml}: ExternalForce {spec.name!r}: {kind}_identifier {ident!r} matches {list(found)} in "
+                      f"{data_file}; taken as x, y, z in that (file) order, as OpenSim does", MotionWarning,
+                      stacklevel=5)
+    return np.column_stack([table.column(c) for c in found])
 
 
 def _combine(parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]]):
@@ -207,16 +236,20 @@ def _ground_reactions(grf: OpenSimTable, spec: ExternalLoadsSpec, bodies, cutoff
     xml = spec.path
     per_body: dict[str, list] = {}
     for f in spec.enabled_forces:
-        if f.applied_to_body not in bodies:
+        if f.applied_to_body not in bodies and f.applied_to_body != "ground":
             raise MotionFormatError(f"ExternalForce {f.name!r} is applied to unknown body {f.applied_to_body!r}; "
                                     f"valid bodies: {', '.join(bodies)}", path=xml)
         for what, frame in (("force", f.force_expressed_in_body), ("point", f.point_expressed_in_body)):
             if frame != "ground":
                 raise MotionFormatError(f"ExternalForce {f.name!r}: {what}_expressed_in_body is {frame!r}; only "
                                         "'ground' is supported (express the data in ground first)", path=xml)
-        force = _xyz(grf, f.force_columns, f, "force", xml)
-        point = _xyz(grf, f.point_columns, f, "point", xml) if f.point_columns else np.zeros_like(force)
-        torque = _xyz(grf, f.torque_columns, f, "torque", xml) if f.torque_columns else np.zeros_like(force)
+        force = _xyz(grf, f, "force", xml)
+        point = _xyz(grf, f, "point", xml) if f.point_identifier else np.zeros_like(force)
+        torque = _xyz(grf, f, "torque", xml) if f.torque_identifier else np.zeros_like(force)
+        if f.applied_to_body == "ground":  # checked like any other (OpenSim would), but it moves nothing
+            warnings.warn(f"{xml}: ExternalForce {f.name!r} is applied to 'ground', which does not move: skipped",
+                          MotionWarning, stacklevel=4)
+            continue
         filt = _filter(grf, np.hstack([force, point, torque]), cutoff_hz, "ground reactions")
         per_body.setdefault(f.applied_to_body, []).append((filt[:, :3], filt[:, 3:6], filt[:, 6:]))
     return {b: _combine(parts) for b, parts in per_body.items()}

@@ -1,9 +1,12 @@
 """OpenSim ExternalLoads .xml: which columns of a .mot hold the force, point and torque on which body.
 
 An ``ExternalForce`` names a body (``applied_to_body``), the frames its force and point are expressed in, and three
-column *identifiers*: ``force_identifier = "ground_force_v"`` means the columns ``ground_force_vx``,
-``ground_force_vy``, ``ground_force_vz`` (OpenSim appends ``x``, ``y``, ``z``). ``datafile`` names the .mot, relative
-to the .xml's folder. Both the OpenSim 3 (``isDisabled``) and 4 (``appliesForce``) spellings are read.
+column *identifiers*. An identifier is a label **prefix**: the columns it stands for are every column whose label
+starts with it, in file order, and there must be exactly three (x, y, z) -- OpenSim's own rule, see
+:func:`identifier_columns`. So ``force_identifier = "ground_force_v"`` finds ``ground_force_vx``, ``ground_force_vy``,
+``ground_force_vz``, and ``torque_identifier = "1_ground_torque"`` finds ``1_ground_torque_x/_y/_z``. ``datafile``
+names the .mot, relative to the .xml's folder. Both the OpenSim 3 (``isDisabled``) and 4 (``appliesForce``)
+spellings are read.
 """
 
 from __future__ import annotations
@@ -19,12 +22,37 @@ from .atomic import write_text_atomic
 
 _QUOTE = {'"': "&quot;"}
 
-__all__ = ["ExternalForceSpec", "ExternalLoadsSpec", "read_external_loads", "write_external_loads"]
+__all__ = ["ExternalForceSpec", "ExternalLoadsSpec", "identifier_columns", "read_external_loads",
+           "write_external_loads"]
+
+
+def identifier_columns(labels, identifier: str) -> tuple[str, ...]:
+    """The labels an ExternalForce identifier selects: every label that starts with ``identifier``, in file order.
+
+    labels: all column labels of the data file, ``time`` included (OpenSim searches it too). An empty identifier
+    selects nothing. The caller requires exactly three matches, as OpenSim does.
+
+    This is OpenSim's rule, not a guess: ``Storage::getColumnIndicesForIdentifier`` (opensim-core,
+    ``OpenSim/Common/Storage.cpp``, 4.x up to 4.6) appends every ``i`` with
+    ``_columnLabels[i].compare(0, identifier.length(), identifier) == 0`` -- a case-sensitive prefix test over all
+    labels in order -- and ``ExternalForce::extendConnectToModel`` (``OpenSim/Simulation/Model/ExternalForce.cpp``)
+    throws "3 unique force components could not be found ... Please make sure data file contains exactly 3 unique
+    columns with this common prefix" unless it finds three (the same for point and torque), then uses them as
+    x, y, z in file order. So ``ground_force_v`` does match ``ground_force_vx``, and ``ground_force`` matches the
+    nine columns ``ground_force_v*`` and ``ground_force_p*`` (refused).
+    """
+    if not identifier:
+        return ()
+    return tuple(s for s in labels if s.startswith(identifier))
 
 
 @dataclass(frozen=True)
 class ExternalForceSpec:
-    """One ``ExternalForce`` entry. Identifiers may be empty (no point / no torque columns)."""
+    """One ``ExternalForce`` entry. Identifiers may be empty (no point / no torque columns).
+
+    Identifiers are column-label prefixes (:func:`identifier_columns` finds a data file's columns);
+    :meth:`columns` and the ``*_columns`` properties give the conventional spelling ``identifier + x/y/z``, which
+    is what :func:`write_external_loads`' callers write."""
 
     name: str
     applied_to_body: str
@@ -38,7 +66,8 @@ class ExternalForceSpec:
 
     @staticmethod
     def columns(identifier: str) -> tuple[str, str, str]:
-        """The three column labels an identifier stands for (``"ground_force_v"`` -> ``ground_force_vx`` ...)."""
+        """The conventional three labels for an identifier (``"ground_force_v"`` -> ``ground_force_vx`` ...), as
+        written by the project; reading a file matches by prefix instead (:func:`identifier_columns`)."""
         return (identifier + "x", identifier + "y", identifier + "z")
 
     @property

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -34,11 +35,16 @@ import numpy as np
 from ..errors import MotionFormatError
 from .atomic import atomic_open
 
-__all__ = ["OpenSimTable", "read_opensim_table", "write_opensim_table"]
+__all__ = ["MotionWarning", "OpenSimTable", "read_opensim_table", "write_opensim_table"]
 
 _MAX_HEADER_LINES = 10_000
 _TRUE = {"yes", "true", "1"}
 _FALSE = {"no", "false", "0"}
+
+
+class MotionWarning(UserWarning):
+    """A motion file was read with something the reader had to decide: a header count that disagrees with the rows,
+    columns ignored or dropped, model coordinates missing (the message says what and where)."""
 
 
 @dataclass(frozen=True)
@@ -123,9 +129,11 @@ def _split_labels(text: str) -> list[str]:
 def read_opensim_table(path: str | os.PathLike[str]) -> OpenSimTable:
     """Read an OpenSim .mot / .sto file (any of the three header dialects, see the module doc).
 
-    Raises :class:`MotionFormatError` (with file, line and column) for: no ``endheader``, header counts
-    (``nColumns``/``nRows``/``datacolumns``/``datarows``) that disagree with the data, a row with the wrong number
-    of values, a value that is not a number or is NaN / inf, a first column that is not ``time``, times that are
+    Header counts (``nColumns``/``nRows``/``datacolumns``/``datarows``) that disagree with the rows are reported
+    with one :class:`MotionWarning` and the rows are read as they are (as OpenSim 4's ``TimeSeriesTable`` does).
+    Raises :class:`MotionFormatError` (with file, line and column) for: no ``endheader``, a header count that is
+    not an integer, a row whose number of values differs from the number of column labels, a value that is not a
+    number or is NaN / inf, a first column that is not ``time``, times that are
     duplicated or decreasing, and a file without data rows.
     """
     p = str(path)
@@ -185,8 +193,12 @@ def read_opensim_table(path: str | os.PathLike[str]) -> OpenSimTable:
             continue
         parts = s.split()
         if len(parts) != ncol:
-            raise MotionFormatError(f"{len(parts)} values on this line but {ncol} column labels", path=p,
-                                    line=i + 1)
+            # rows must agree with the labels and so with each other (OpenSim's TimeSeriesTable refuses them too)
+            short = len(parts) < ncol
+            detail = "no value for this column" if short else f"extra value {parts[ncol]!r} beyond the last label"
+            raise MotionFormatError(f"{len(parts)} values on this line but {ncol} column labels ({detail}; every "
+                                    "row needs one value per label)", path=p, line=i + 1,
+                                    column=labels[len(parts)] if short else ncol + 1)
         try:
             vals = [float(v) for v in parts]
         except ValueError:
@@ -224,6 +236,11 @@ def _is_float(v: str) -> bool:
 
 
 def _check_counts(header: dict[str, str], ncol: int, nrow: int, path: str) -> None:
+    """Header counts are advisory: the rows, consistent among themselves, decide. OpenSim 4's ``TimeSeriesTable``
+    ignores ``nColumns``/``nRows`` the same way (checked with OpenSim 4.6: moco_walk's ``coordinates.sto`` says
+    nColumns=40 over rows of 32 fields and opens); its legacy ``Storage`` reader, used for version=1 files, trusts
+    them instead and would misread such a file, so the disagreement is reported once as a :class:`MotionWarning`."""
+    notes = []
     for key, actual, what in (("nColumns", ncol, "columns"), ("datacolumns", ncol, "columns"),
                               ("nRows", nrow, "data rows"), ("datarows", nrow, "data rows")):
         if key not in header:
@@ -234,7 +251,11 @@ def _check_counts(header: dict[str, str], ncol: int, nrow: int, path: str) -> No
             raise MotionFormatError(f"header {key}={header[key]!r} is not an integer", path=path) from None
         if expected != actual:
             hint = " (file truncated?)" if what == "data rows" and actual < expected else ""
-            raise MotionFormatError(f"header says {key}={expected} but the file has {actual} {what}{hint}", path=path)
+            notes.append(f"header says {key}={expected} but the file has {actual} {what}{hint}")
+    if notes:
+        warnings.warn(f"{path}: {'; '.join(notes)}; read the {nrow} rows of {ncol} columns as they are (every row "
+                      "agrees with the column labels; OpenSim 4's TimeSeriesTable reads them the same way, its "
+                      "version-1 Storage reader would not)", MotionWarning, stacklevel=3)
 
 
 def write_opensim_table(path: str | os.PathLike[str], time, labels, data, *, name: str | None = None,
