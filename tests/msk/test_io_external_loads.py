@@ -6,7 +6,8 @@ import pytest
 from opensim_child import opensim_or_child
 
 from msk.errors import MotionFormatError
-from msk.io.external_loads import ExternalForceSpec, read_external_loads, write_external_loads
+from msk.io.external_loads import ExternalForceSpec, identifier_columns, read_external_loads, write_external_loads
+from msk.io.opensim import write_opensim_table
 
 V3 = """<?xml version="1.0" encoding="UTF-8"?>
 <OpenSimDocument Version="20302">
@@ -102,3 +103,27 @@ def test_opensim_opens_our_file(tmp_path, request):
     assert (f.getAppliedToBodyName(), f.getForceIdentifier(), f.getPointIdentifier(), f.getTorqueIdentifier()) == (
         "calcn_r", "r_force_v", "r_force_p", "r_torque_")
     assert f.getForceExpressedInBodyName() == "ground" and f.getPointExpressedInBodyName() == "ground"
+
+
+LABELS = ("time", "ground_force_vx", "ground_force_vy", "ground_force_vz", "ground_force_v_total", "1_ground_force_vx",
+          "1_ground_torque_x", "1_ground_torque_y", "1_ground_torque_z", "Ground_force_vq")
+IDENTIFIERS = {"ground_force_v": LABELS[1:5], "1_ground_torque": LABELS[6:9], "ground_force": LABELS[1:5],
+               "1_ground_force_v": LABELS[5:6], "t": ("time",), "": (), "ground_force_vx": LABELS[1:2]}
+
+
+@pytest.mark.parametrize(("ident", "expect"), IDENTIFIERS.items())
+def test_identifiers_are_case_sensitive_prefixes_in_file_order(ident, expect):
+    assert identifier_columns(LABELS, ident) == expect
+
+
+def test_identifier_rule_is_opensims(tmp_path, request):
+    osim = opensim_or_child(request)  # a fresh interpreter when casadi is already loaded
+    if osim is None:
+        return
+    p = tmp_path / "ids.mot"
+    write_opensim_table(p, [0.0, 0.01, 0.02], LABELS[1:], [[float(j) for j in range(len(LABELS) - 1)]] * 3)
+    storage = osim.Storage(str(p))
+    assert list(storage.getColumnLabels().get(i) for i in range(len(LABELS))) == list(LABELS)
+    for ident in IDENTIFIERS:
+        found = storage.getColumnIndicesForIdentifier(ident)
+        assert tuple(LABELS[found.get(i)] for i in range(found.getSize())) == identifier_columns(LABELS, ident)

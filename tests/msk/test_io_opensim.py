@@ -7,7 +7,7 @@ import pytest
 from opensim_child import opensim_or_child
 
 from msk.errors import MotionFormatError
-from msk.io.opensim import OpenSimTable, read_opensim_table, write_opensim_table
+from msk.io.opensim import MotionWarning, OpenSimTable, read_opensim_table, write_opensim_table
 
 STORAGE = """Coordinates
 version=1
@@ -74,7 +74,8 @@ def test_round_trip_is_exact_to_the_written_precision(tmp_path):
     ("text", "where", "what"),
     [
         ("Coordinates\nversion=1\ninDegrees=yes\ntime\ta\n0\t1\n", [], "endheader"),
-        ("x\nendheader\ntime\ta\tb\n0\t1\t2\n0.1\t1\n", ["line 5"], "2 values on this line but 3"),
+        ("x\nendheader\ntime\ta\tb\n0\t1\t2\n0.1\t1\n", ["line 5", "column 'b'"], "2 values on this line but 3"),
+        ("x\nendheader\ntime\ta\tb\n0\t1\t2\n0.1\t1\t2\t3\n", ["line 5", "column 4"], "4 values on this line but 3"),
         ("x\nendheader\ntime\ta\n0\t1\n0.1\tnan\n", ["line 5", "column 'a'"], "not finite"),
         ("x\nendheader\ntime\ta\n0\t1\n0.1\t1,5\n", ["line 5", "column 'a'"], "not a number"),
         ("x\nendheader\ntime\ta\n0\t1\n0\t2\n", ["line 5", "column 'time'"], "duplicated"),
@@ -82,8 +83,7 @@ def test_round_trip_is_exact_to_the_written_precision(tmp_path):
         ("x\nendheader\ntime\ta\n", ["line 3"], "no data rows"),
         ("x\nendheader\n", [], "no column labels"),
         ("x\nendheader\nframe\ta\n0\t1\n", ["line 3"], "first column must be 'time'"),
-        ("x\nnRows=3\nendheader\ntime\ta\n0\t1\n0.1\t1\n", [], "nRows=3 but the file has 2 data rows (file trunc"),
-        ("x\nnColumns=3\nendheader\ntime\ta\n0\t1\n", [], "nColumns=3 but the file has 2 columns"),
+        ("x\nnColumns=many\nendheader\ntime\ta\n0\t1\n", [], "nColumns='many' is not an integer"),
         ("x\ninDegrees=maybe\nendheader\ntime\ta\n0\t1\n", ["line 2"], "neither yes nor no"),
         ("x\nendheader\ntime\ta\ta\n0\t1\t2\n", ["line 3"], "duplicated column labels"),
     ],
@@ -96,6 +96,64 @@ def test_bad_tables_raise_with_location(tmp_path, text, where, what):
     assert str(p) in msg and what in msg
     for w in where:
         assert w in msg
+
+
+ROWS = "".join(f"{0.01 * k:g}\t{k:g}\t{-2 * k:g}\n" for k in range(5))
+
+
+@pytest.mark.parametrize(
+    ("head", "said"),
+    [
+        ("Coordinates\nversion=1\nnRows=5\nnColumns=40\n", ["nColumns=40 but the file has 3 columns"]),
+        ("version=3\nOpenSimVersion=4.5\nnColumns=40\nnRows=1350\n",
+         ["nColumns=40 but the file has 3 columns", "nRows=1350 but the file has 5 data rows (file truncated?)"]),
+        ("Coordinates\nversion=1\nnRows=3\nnColumns=3\n", ["nRows=3 but the file has 5 data rows"]),
+        ("name x\ndatacolumns 2\ndatarows 9\n", ["datacolumns=2 but the file has 3 columns",
+                                                  "datarows=9 but the file has 5 data rows"]),
+    ],
+)
+def test_header_counts_that_disagree_with_the_rows_warn_once_and_the_rows_win(tmp_path, head, said):
+    p = _write(tmp_path, head + "endheader\ntime\ta\tb\n" + ROWS)
+    with pytest.warns(MotionWarning) as rec:
+        t = read_opensim_table(p)
+    assert len(rec) == 1
+    msg = str(rec[0].message)
+    assert str(p) in msg and all(s in msg for s in said)
+    np.testing.assert_array_equal(t.time, 0.01 * np.arange(5))
+    np.testing.assert_array_equal(t.data, np.column_stack([np.arange(5), -2 * np.arange(5)]))
+
+
+def test_header_counts_that_agree_do_not_warn(tmp_path):
+    read_opensim_table(_write(tmp_path, STORAGE))  # filterwarnings=error: any warning fails
+
+
+@pytest.mark.reference
+def test_moco_walk_coordinates_read_despite_their_header(reference_dir):
+    p = reference_dir / "moco_walk" / "coordinates.sto"
+    with pytest.warns(MotionWarning, match="nColumns=40 but the file has 32 columns") as rec:
+        t = read_opensim_table(p)
+    assert len(rec) == 1 and len(t.labels) == 31 and t.n_rows == int(t.header["nRows"])
+    assert t.labels[6] == "/jointset/hip_r/hip_flexion_r/value" and t.time[0] == pytest.approx(0.45)
+
+
+def test_opensim_reads_miscounted_headers_and_refuses_ragged_rows_as_we_do(tmp_path, request):
+    osim = opensim_or_child(request)  # a fresh interpreter when casadi is already loaded
+    if osim is None:
+        return
+    miscounted = _write(tmp_path, "version=3\nOpenSimVersion=4.5\nnColumns=40\nendheader\ntime\ta\tb\n" + ROWS,
+                        "m.sto")
+    with pytest.warns(MotionWarning):
+        ours = read_opensim_table(miscounted)
+    theirs = osim.TimeSeriesTable(str(miscounted))
+    assert list(theirs.getColumnLabels()) == list(ours.labels) and theirs.getNumRows() == ours.n_rows
+    got = np.array([[theirs.getRowAtIndex(i)[j] for j in range(2)] for i in range(ours.n_rows)])
+    np.testing.assert_array_equal(got, ours.data)
+    ragged = _write(tmp_path, "version=3\nOpenSimVersion=4.5\nendheader\ntime\ta\tb\n" +
+                    ROWS.replace("\t2\t-4\n", "\t2\n"), "r.sto")
+    with pytest.raises(MotionFormatError, match="line 7, column 'b'"):
+        read_opensim_table(ragged)
+    with pytest.raises(Exception, match="line 7"):
+        osim.TimeSeriesTable(str(ragged))
 
 
 def test_missing_file_and_missing_column(tmp_path):
