@@ -164,8 +164,8 @@ def _plain_labels(table: OpenSimTable) -> OpenSimTable:
             others.append(s)
     notes = []
     if speeds:
-        notes.append(f"ignored {len(speeds)} coordinate speed column(s) (.../speed; speeds are recomputed from the "
-                     f"filtered coordinates), e.g. {speeds[0]}")
+        notes.append(f"ignored {len(speeds)} coordinate speed column(s) (.../speed; velocities are computed from the "
+                     f"coordinates), e.g. {speeds[0]}")
     if others:
         shown = ", ".join(others[:5]) + (f" ... ({len(others) - 5} more)" if len(others) > 5 else "")
         notes.append(f"ignored {len(others)} state column(s) that are not coordinate values: {shown}")

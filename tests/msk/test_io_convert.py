@@ -338,7 +338,9 @@ def test_opensim4_state_labels_are_mapped_to_coordinate_names():
             "/jointset/ground_pelvis/pelvis_ty/value": np.full(11, 0.93)}
     with pytest.warns(MotionWarning) as rec:
         m = motion_from_opensim(_table(time, cols, in_degrees=False), **NOFILTER)
-    assert "speed" not in str(rec[0].message)
+    notes = [str(r.message) for r in rec]
+    assert len(notes) == 2 and "ignored 1 coordinate speed column(s)" in notes[0]  # said once, then the usual note
+    assert "speed" not in notes[1] and "knee_angle_r," not in notes[1] and "hip_flexion_r" in notes[1]
     np.testing.assert_allclose(m.coordinate("knee_angle_r"), 0.5)
     np.testing.assert_allclose(m.pelvis_position[:, 2], 0.93)
 
