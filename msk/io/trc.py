@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import os
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -26,6 +27,7 @@ import numpy as np
 from ..errors import MotionFormatError
 from ..motion import WORLD_FROM_OPENSIM
 from .atomic import atomic_open
+from .opensim import MotionWarning
 
 __all__ = ["MarkerData", "read_trc", "write_trc", "LENGTH_UNITS"]
 
@@ -135,8 +137,9 @@ def read_trc(path: str | os.PathLike[str], *, world_from_file=WORLD_FROM_OPENSIM
         rows.append(vals_i[1:])
     if not rows:
         raise MotionFormatError("the file has no data rows", path=p)
-    if len(rows) != n_frames:
-        raise MotionFormatError(f"header says NumFrames={n_frames} but the file has {len(rows)} rows", path=p)
+    if len(rows) != n_frames:  # OpenSim 4.6's TRCFileAdapter reads every row whatever NumFrames says (checked)
+        warnings.warn(f"{p}: header says NumFrames={n_frames} but the file has {len(rows)} rows; read the {len(rows)} "
+                      "rows (as OpenSim does)", MotionWarning, stacklevel=2)
     xyz = np.array(rows, dtype=np.float64).reshape(len(rows), n_markers, 3) * LENGTH_UNITS[units]
     rot = np.asarray(world_from_file, dtype=np.float64)
     return MarkerData(np.array(time), tuple(names), xyz @ rot.T, rate, p)

@@ -9,6 +9,7 @@ import pytest
 
 from msk.errors import MotionFormatError
 from msk.io.c3d import read_c3d_markers
+from msk.io.opensim import MotionWarning
 from msk.io.trc import MarkerData, read_trc, write_trc
 from msk.motion import WORLD_FROM_OPENSIM
 
@@ -74,9 +75,18 @@ def test_trc_bad_header(tmp_path):
     p.write_text("hello\n")
     with pytest.raises(MotionFormatError, match="not a .trc file"):
         read_trc(p)
-    p.write_text(HEADER.format(n=3, units="mm") + "1\t0\t1\t2\t3\t4\t5\t6\n")
-    with pytest.raises(MotionFormatError, match="NumFrames=3 but the file has 1 rows"):
-        read_trc(p)
+    p.write_text(HEADER.format(n=3, units="mm").replace("\t2\tmm", "\t3\tmm") + "1\t0\t1\t2\t3\t4\t5\t6\n")
+    with pytest.raises(MotionFormatError, match="NumMarkers=3 but line 4 names 2 markers"):
+        read_trc(p)  # OpenSim 4.6 refuses this too
+
+
+def test_trc_frame_count_that_disagrees_with_the_rows_is_a_warning(tmp_path):
+    p = tmp_path / "n.trc"
+    p.write_text(HEADER.format(n=3, units="mm") + "1\t0\t1\t2\t3\t4\t5\t6\n2\t0.01\t7\t8\t9\t10\t11\t12\n")
+    with pytest.warns(MotionWarning, match="NumFrames=3 but the file has 2 rows") as rec:
+        m = read_trc(p, world_from_file=np.eye(3))
+    assert len(rec) == 1
+    np.testing.assert_allclose(m.positions, np.arange(1.0, 13.0).reshape(2, 2, 3) / 1000.0)  # mm -> m
 
 
 @pytest.mark.reference
