@@ -48,7 +48,8 @@ def identifier_columns(labels, identifier: str) -> tuple[str, ...]:
 
 @dataclass(frozen=True)
 class ExternalForceSpec:
-    """One ``ExternalForce`` entry. Identifiers may be empty (no point / no torque columns).
+    """One ``ExternalForce`` entry. Identifiers may be empty: no point (the body origin), no torque, or no force
+    (a pure torque); a force or a torque is always there.
 
     Identifiers are column-label prefixes (:func:`identifier_columns` finds a data file's columns);
     :meth:`columns` and the ``*_columns`` properties give the conventional spelling ``identifier + x/y/z``, which
@@ -132,14 +133,20 @@ def read_external_loads(path: str | os.PathLike[str]) -> ExternalLoadsSpec:
         if applies is not None and applies.lower() == "false":
             enabled = False
         fid = _text(el, "force_identifier") or ""
-        if not fid and enabled:
-            raise MotionFormatError(f"ExternalForce {name!r} has no <force_identifier>", path=p)
+        pid = _text(el, "point_identifier") or ""
+        tid = _text(el, "torque_identifier") or ""
+        # OpenSim (ExternalForce.cpp) needs a force or a torque, and a point only with a force
+        if not fid and not tid and enabled:
+            raise MotionFormatError(f"ExternalForce {name!r} has neither a <force_identifier> nor a "
+                                    "<torque_identifier>", path=p)
+        if not fid and pid and enabled:
+            raise MotionFormatError(f"ExternalForce {name!r} has a <point_identifier> but no <force_identifier> "
+                                    "(a point of application needs a force)", path=p)
         forces.append(ExternalForceSpec(
             name=name, applied_to_body=body,
             force_expressed_in_body=_text(el, "force_expressed_in_body") or "ground",
             point_expressed_in_body=_text(el, "point_expressed_in_body") or "ground",
-            force_identifier=fid, point_identifier=_text(el, "point_identifier") or "",
-            torque_identifier=_text(el, "torque_identifier") or "",
+            force_identifier=fid, point_identifier=pid, torque_identifier=tid,
             data_source_name=_text(el, "data_source_name") or "Unassigned", enabled=enabled))
     if not forces:
         raise MotionFormatError("the ExternalLoads file has no <ExternalForce> entries", path=p)

@@ -66,7 +66,10 @@ def test_write_read_round_trip(tmp_path):
         ("<ExternalLoads><objects><ExternalForce name='a'><force_identifier>f</force_identifier>"
          "</ExternalForce></objects></ExternalLoads>", "'a' has no <applied_to_body>"),
         ("<ExternalLoads><objects><ExternalForce name='a'><applied_to_body>calcn_r</applied_to_body>"
-         "</ExternalForce></objects></ExternalLoads>", "'a' has no <force_identifier>"),
+         "</ExternalForce></objects></ExternalLoads>", "'a' has neither a <force_identifier> nor"),
+        ("<ExternalLoads><objects><ExternalForce name='a'><applied_to_body>calcn_r</applied_to_body>"
+         "<point_identifier>p</point_identifier><torque_identifier>t</torque_identifier>"
+         "</ExternalForce></objects></ExternalLoads>", "'a' has a <point_identifier> but no <force_identifier>"),
         ("<ExternalLoads><objects>" + 2 * "<ExternalForce name='a'><applied_to_body>calcn_r</applied_to_body>"
          "<force_identifier>f</force_identifier></ExternalForce>" + "</objects></ExternalLoads>", "duplicated"),
     ],

@@ -96,12 +96,13 @@ def test_a_ground_force_is_still_checked_like_opensim_does(tmp_path):
 def test_components_are_taken_in_file_order_and_an_odd_order_is_said(tmp_path):
     kin = _kinematics(tmp_path)
     t = np.arange(201) / 200.0
-    labels = ["f_vz", "f_vy", "f_vx"]  # OpenSim takes them as x, y, z in file order, whatever their names say
-    data = np.column_stack([np.full(t.size, v) for v in (1.0, 2.0, 3.0)])
+    labels = ["f_vz", "f_vy", "f_vx", "p_x", "p_y", "p_z"]  # OpenSim takes x, y, z in file order, whatever the names
+    data = np.column_stack([np.full(t.size, v) for v in (1.0, 2.0, 3.0, 0.1, 0.0, 0.2)])
     write_opensim_table(tmp_path / "g.mot", t, labels, data)
     xml = tmp_path / "g.xml"
     xml.write_text("<ExternalLoads><objects><ExternalForce name='r'><applied_to_body>calcn_r</applied_to_body>"
-                   "<force_identifier>f_v</force_identifier></ExternalForce></objects></ExternalLoads>")
+                   "<force_identifier>f_v</force_identifier><point_identifier>p_</point_identifier>"
+                   "</ExternalForce></objects></ExternalLoads>")
     with pytest.warns(MotionWarning, match=r"\['f_vz', 'f_vy', 'f_vx'\].*taken as x, y, z in that \(file\) order"):
         m = load_opensim_motion(kin, tmp_path / "g.mot", xml, **NOFILTER)
     np.testing.assert_allclose(m.ground_reaction("calcn_r").force, np.tile([1.0, 2.0, 3.0] @ WORLD_FROM_OPENSIM.T,
@@ -167,3 +168,27 @@ def test_subject01_loads_with_each_of_its_external_loads_files(reference_dir, gr
     weight = 72.6 * 9.81  # subject01 (reference README)
     total = sum(g.force[:, 2] for g in m.ground_reactions)
     assert 0.9 * weight < total.mean() < 1.1 * weight  # walking: the plates carry the body weight on average
+
+
+def _one_force(tmp_path, inner):
+    kin = _kinematics(tmp_path)
+    grf, _, t, cols = _grand_challenge(tmp_path, ground=False)
+    xml = tmp_path / "one.xml"
+    xml.write_text(f"<ExternalLoads><objects><ExternalForce name='r'><applied_to_body>calcn_r</applied_to_body>{inner}"
+                   "</ExternalForce></objects></ExternalLoads>")
+    return kin, grf, xml, t, cols
+
+
+def test_a_pure_torque_is_read_as_opensim_reads_it(tmp_path):
+    kin, grf, xml, t, cols = _one_force(tmp_path, "<torque_identifier>1_ground_torque_</torque_identifier>")
+    m = load_opensim_motion(kin, grf, xml, **NOFILTER)
+    g = m.ground_reaction("calcn_r")
+    raw = np.column_stack([np.interp(m.time, t, cols[f"1_ground_torque_{a}"]) for a in "xyz"])
+    np.testing.assert_allclose(g.torque, raw @ WORLD_FROM_OPENSIM.T, rtol=1e-12)
+    assert not g.force.any()
+
+
+def test_a_force_without_a_point_is_refused_rather_than_put_at_the_ground_origin(tmp_path):
+    kin, grf, xml, *_ = _one_force(tmp_path, "<force_identifier>1_ground_force_v</force_identifier>")
+    with pytest.raises(MotionFormatError, match=r"one\.xml: ExternalForce 'r' has a force but no <point_identifier>"):
+        load_opensim_motion(kin, grf, xml, **NOFILTER)
