@@ -355,6 +355,12 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
         Ground reactions are filtered at their own rate, then linearly resampled onto the kinematics' times; the
         motion is cropped to the span both cover, and to ``time_range`` = (t0, t1) [s] if given.
     grf_path: defaults to the ExternalLoads ``<datafile>`` (relative to the .xml) when only the .xml is given.
+        Each ExternalForce identifier selects the columns whose labels start with it, exactly three, x, y, z in file
+        order (OpenSim's rule, :func:`~msk.io.external_loads.identifier_columns`); a force applied to ``ground``
+        is checked, then skipped with a :class:`MotionWarning` (it moves nothing).
+    kinematics_path: OpenSim 4 state labels (``/jointset/hip_r/hip_flexion_r/value``) are read as coordinate names;
+        speeds and other state columns are ignored with a note. Header counts that disagree with the rows are
+        a note, not an error (see :func:`~msk.io.opensim.read_opensim_table`).
     model_coordinates: coordinates the model has. Columns of the model family that the model lacks
         (``KNOWN_ABSENT_COORDINATES``: lumbar, arm, patella-beta) are dropped; a :class:`MotionWarning` lists dropped
         and missing names once. Any other column raises :class:`MotionFormatError` naming it, unless
