@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from opensim_child import opensim_or_child
 
 from msk.errors import MotionFormatError
 from msk.io.convert import MYOLEG_COORDINATES, MotionWarning, load_opensim_motion, motion_from_opensim
@@ -66,6 +67,35 @@ def test_grand_challenge_prefix_identifiers_load_and_the_ground_plate_is_skipped
             np.testing.assert_allclose(got, raw @ WORLD_FROM_OPENSIM.T, rtol=1e-12)
 
 
+@pytest.mark.reference
+def test_grand_challenge_loads_agree_with_opensims_external_forces(reference_dir, tmp_path, request):
+    osim = opensim_or_child(request)  # a fresh interpreter when casadi is already loaded
+    if osim is None:
+        return
+    osim.Logger.setLevelString("error")
+    kin = _kinematics(tmp_path)
+    grf, xml, t, _ = _grand_challenge(tmp_path)
+    with pytest.warns(MotionWarning, match="'plate3'"):
+        m = load_opensim_motion(kin, grf, xml, **NOFILTER)
+    model = osim.Model(str(reference_dir / "rajagopal2016" / "Rajagopal2016.osim"))
+    loads = osim.ExternalLoads(str(xml), True)  # the very files, prefix identifiers and the ground plate included
+    storage = osim.Storage(str(grf))
+    forces = []
+    for i in range(loads.getSize()):
+        f = loads.get(i).clone()
+        f.setDataSource(storage)
+        model.addForce(f)
+        forces.append(f)
+    model.initSystem()  # connects every ExternalForce: OpenSim finds exactly three columns per identifier
+    assert [f.getAppliedToBodyName() for f in forces] == ["calcn_r", "calcn_l", "ground"]
+    for f in forces[:2]:
+        g = m.ground_reaction(f.getAppliedToBodyName())
+        for k in (0, 37, 100):
+            for get, ours in ((f.getForceAtTime, g.force), (f.getPointAtTime, g.point), (f.getTorqueAtTime, g.torque)):
+                v = get(float(m.time[k]))
+                np.testing.assert_allclose(WORLD_FROM_OPENSIM @ [v[0], v[1], v[2]], ours[k], rtol=1e-9, atol=1e-9)
+
+
 @pytest.mark.parametrize(
     ("extra", "drop", "ident", "matches"),
     [
@@ -84,6 +114,26 @@ def test_an_identifier_matching_other_than_three_columns_is_refused(tmp_path, ex
     msg = str(err.value)
     assert msg.startswith(str(xml)) and str(grf) in msg and "ExternalForce 'right'" in msg
     assert f"identifier {ident!r}" in msg and f"{matches}" in msg and "exactly three" in msg
+
+
+@pytest.mark.reference
+def test_opensim_refuses_the_identifier_we_refuse(reference_dir, tmp_path, request):
+    osim = opensim_or_child(request)  # a fresh interpreter when casadi is already loaded
+    if osim is None:
+        return
+    osim.Logger.setLevelString("off")
+    grf, xml, *_ = _grand_challenge(tmp_path, extra=("1_ground_torque_total",), ground=False)
+    with pytest.raises(MotionFormatError, match="'1_ground_torque' must match exactly three"):
+        load_opensim_motion(_kinematics(tmp_path), grf, xml, **NOFILTER)
+    model = osim.Model(str(reference_dir / "rajagopal2016" / "Rajagopal2016.osim"))
+    loads = osim.ExternalLoads(str(xml), True)
+    storage = osim.Storage(str(grf))
+    for i in range(loads.getSize()):
+        f = loads.get(i).clone()
+        f.setDataSource(storage)
+        model.addForce(f)
+    with pytest.raises(Exception, match="3 unique torque components could not be identified"):
+        model.initSystem()
 
 
 def test_a_ground_force_is_still_checked_like_opensim_does(tmp_path):
