@@ -239,22 +239,22 @@ def _ground_reactions(grf: OpenSimTable, spec: ExternalLoadsSpec, bodies, cutoff
         if f.applied_to_body not in bodies and f.applied_to_body != "ground":
             raise MotionFormatError(f"ExternalForce {f.name!r} is applied to unknown body {f.applied_to_body!r}; "
                                     f"valid bodies: {', '.join(bodies)}", path=xml)
+        zero = np.zeros((grf.n_rows, 3))
+        force = _xyz(grf, f, "force", xml) if f.force_identifier else zero
+        point = _xyz(grf, f, "point", xml) if f.point_identifier else zero
+        torque = _xyz(grf, f, "torque", xml) if f.torque_identifier else zero
+        if f.applied_to_body == "ground":  # its columns checked like any other (OpenSim would); it moves nothing
+            warnings.warn(f"{xml}: ExternalForce {f.name!r} is applied to 'ground', which does not move: skipped",
+                          MotionWarning, stacklevel=4)
+            continue
         for what, frame in (("force", f.force_expressed_in_body), ("point", f.point_expressed_in_body)):
             if frame != "ground":
                 raise MotionFormatError(f"ExternalForce {f.name!r}: {what}_expressed_in_body is {frame!r}; only "
                                         "'ground' is supported (express the data in ground first)", path=xml)
-        zero = np.zeros((grf.n_rows, 3))
-        force = _xyz(grf, f, "force", xml) if f.force_identifier else zero
         if f.force_identifier and not f.point_identifier:
             raise MotionFormatError(f"ExternalForce {f.name!r} has a force but no <point_identifier>: OpenSim applies "
                                     f"it at the origin of {f.applied_to_body!r}, which this importer cannot place "
                                     "without the model; give the point of application's columns", path=xml)
-        point = _xyz(grf, f, "point", xml) if f.point_identifier else zero
-        torque = _xyz(grf, f, "torque", xml) if f.torque_identifier else zero
-        if f.applied_to_body == "ground":  # checked like any other (OpenSim would), but it moves nothing
-            warnings.warn(f"{xml}: ExternalForce {f.name!r} is applied to 'ground', which does not move: skipped",
-                          MotionWarning, stacklevel=4)
-            continue
         filt = _filter(grf, np.hstack([force, point, torque]), cutoff_hz, "ground reactions")
         per_body.setdefault(f.applied_to_body, []).append((filt[:, :3], filt[:, 3:6], filt[:, 6:]))
     return {b: _combine(parts) for b, parts in per_body.items()}
