@@ -54,7 +54,7 @@ def main(argv=None, *, stream=sys.stdout) -> int:
                   "joint_reactions"):
         print(f"  {stage:22s} {getattr(tm, stage):8.4f} s", file=stream)
     print(f"  {'total':22s} {tm.total:8.4f} s  ({1e3 * tm.total / motion.n_frames:.2f} ms/frame)", file=stream)
-    print(f"  failed frames: {len(best.failed_frames)}; peak right-hip force {best.hip.magnitude_bw.max():.0f} %BW",
+    print(f"  failed frames: {len(best.failed_frames)}; peak right-hip force {best.hip.magnitude_pct_bw.max():.0f} %BW",
           file=stream)
     return 0
 

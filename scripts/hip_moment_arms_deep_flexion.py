@@ -183,7 +183,7 @@ def _solve(problem, maps, model, **kw):
 
     sol = solve_static_optimization(problem, **kw)
     hip = joint_reactions(model, maps, np.nan_to_num(sol.forces)).hip_r
-    return sol, hip.magnitude_bw / 100.0
+    return sol, hip.magnitude_pct_bw / 100.0
 
 
 def _summary(label, problem, sol, hip_bw, k, out) -> None:
@@ -260,7 +260,7 @@ def seat_off_report(model: MskModel, osim: Path | None, out=sys.stdout) -> None:
     motion = builtin_motion("sit-to-stand", model=model)
     r = simulate(motion, model=model)
     P, S = r.muscle_problem, r.muscle_solution
-    hip_bw = r.hip.magnitude_bw / 100.0
+    hip_bw = r.hip.magnitude_pct_bw / 100.0
     k = int(np.argmax(hip_bw))
     cn, mn = P.coordinate_names, P.muscle_names
     ax = [cn.index(f"{a}_r") for a in AXES]
@@ -307,7 +307,7 @@ def seat_off_report(model: MskModel, osim: Path | None, out=sys.stdout) -> None:
     lai = build_model()  # lai_glmax on (the default since the audit)
     r2 = simulate(builtin_motion("sit-to-stand", model=lai), model=lai)
     _summary("(d) Lai 2017 glmax1-3 tendon slack lengths", r2.muscle_problem, r2.muscle_solution,
-             r2.hip.magnitude_bw / 100.0, k, out)
+             r2.hip.magnitude_pct_bw / 100.0, k, out)
     print("with (d):", file=out)
     _decompose(r2, k, out)
 
