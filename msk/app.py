@@ -8,6 +8,7 @@ output files are written atomically.
 
 from __future__ import annotations
 
+import re
 import sys
 import time as time_module
 from pathlib import Path
@@ -29,7 +30,7 @@ from .report import (
 
 GRAVITY = 9.81  # [m/s^2], as in MyoLeg (opt.gravity)
 
-__all__ = ["check_inputs", "TqdmProgress", "read_force_history", "load_motion", "build_run_model",
+__all__ = ["check_inputs", "TqdmProgress", "load_motion", "build_run_model",
            "write_replay", "run_simulate", "run_liner", "run_hipstress"]
 
 
@@ -57,55 +58,24 @@ class TqdmProgress:
             self._bar = None
 
 
-def read_force_history(path: Path, columns=None) -> tuple[np.ndarray, np.ndarray, tuple[str, str, str]]:
-    """Time [s] (n,) and force (n, 3) from a .sto/.mot (OpenSim) or .csv file (``time`` first column).
-
-    columns: three column names; default the first three columns after time. Raises MotionFormatError naming
-    the file and column.
-    """
-    from .io.opensim import read_opensim_table
-    from .record.tables import read_csv
-
-    path = Path(path)
-    if not path.is_file():
-        raise MotionFormatError("force file not found", path=str(path))
-    suffix = path.suffix.lower()
-    if suffix in (".sto", ".mot"):
-        table = read_opensim_table(path)
-        time, labels, data = table.time, table.labels, table.data
-    elif suffix == ".csv":
-        try:
-            table = read_csv(path)
-        except ValueError as exc:  # the generic table reader names the line; re-raise in the package's error type
-            raise MotionFormatError(f"not a readable CSV force table ({exc})", path=str(path)) from None
-        time, labels, data = table.time, table.names, table.values
-    else:
-        raise MotionFormatError(f"unsupported force file type {suffix!r}; expected .sto, .mot or .csv", path=str(path))
-    labels = tuple(labels)
-    if columns is None:
-        if len(labels) < 3:
-            raise MotionFormatError(f"need three force columns after time, found {list(labels)}", path=str(path))
-        columns = labels[:3]
-    idx = []
-    for c in columns:
-        if c not in labels:
-            raise MotionFormatError(f"no such column; available: {list(labels)}", path=str(path), column=c)
-        idx.append(labels.index(c))
-    force = np.asarray(data, dtype=float)[:, idx]
-    bad = ~np.isfinite(force).all(axis=1)
-    if bad.any():
-        raise MotionFormatError("force is not finite (NaN or inf)", path=str(path), frame=int(np.flatnonzero(bad)[0]))
-    return np.asarray(time, dtype=float), force, tuple(columns)
-
-
 def run_liner(opts: LinerRunOptions, *, stream: TextIO = sys.stdout) -> dict:
     """``msk liner``: liner contact from a force history file; writes liner_contact.{csv,sto,png}, summary.json."""
     from .result_set import check_output_dir, staged_result_set
 
     check_output_dir(opts.out, overwrite=opts.overwrite)
+    from .io.force_history import read_force_history
     from .plausibility import check_force_history
 
-    time, force, cols = read_force_history(opts.forces, opts.columns)
+    time, force, cols = read_force_history(opts.forces, opts.columns, joint=opts.joint, on=opts.joint_on,
+                                           frame=opts.joint_frame)
+    if opts.joint is not None and opts.frame == "pelvis":
+        expressed = re.match(r".*_in_(?P<frame>.+)_f[xyz]$", cols[0])
+        if expressed is None or expressed["frame"] != "pelvis":
+            raise MotionFormatError(
+                f"the liner needs the force on the head in the pelvis frame, but the {opts.joint} columns "
+                f"{list(cols)} are expressed in {expressed['frame'] if expressed else 'an unknown frame'}; run "
+                "OpenSim's JointReaction with express_in_frame pelvis (or the parent), or give --joint-frame "
+                "pelvis", path=str(opts.forces))
     if opts.body_weight is not None:
         force = force * (opts.body_weight / 100.0)
     notes = check_force_history(force, source=str(opts.forces), body_weight_n=opts.body_weight)

@@ -110,6 +110,13 @@ def build_parser() -> argparse.ArgumentParser:
     ln.add_argument("--forces", type=Path, required=True, help=".sto/.mot/.csv with time and force columns")
     ln.add_argument("--columns", nargs=3, metavar=("FX", "FY", "FZ"), default=None,
                     help="force column names (default: the first three columns after time)")
+    ln.add_argument("--joint", default=None, metavar="JOINT",
+                    help="an OpenSim JointReaction output: the joint whose reaction to take (e.g. hip_r)")
+    ln.add_argument("--joint-on", default=None, metavar="BODY",
+                    help="with --joint: the body the reaction acts on (the child, e.g. femur_r: the force on the "
+                         "femoral head)")
+    ln.add_argument("--joint-frame", default=None, metavar="FRAME",
+                    help="with --joint: the frame its components are expressed in (must be pelvis for the liner)")
     ln.add_argument("--frame", choices=("pelvis", "liner"), default="pelvis",
                     help="frame the forces are expressed in (pelvis: OpenSim pelvis axes, x ant, y sup, z right)")
     ln.add_argument("--body-weight", type=_positive(float), default=None,
@@ -157,6 +164,7 @@ def options_from_args(args: argparse.Namespace):
             replay=o.ReplayOptions(write=args.replay, spawn=args.spawn, connect=args.connect), quiet=args.quiet)
     if args.command == "liner":
         return o.LinerRunOptions(forces=args.forces, columns=None if args.columns is None else tuple(args.columns),
+                                 joint=args.joint, joint_on=args.joint_on, joint_frame=args.joint_frame,
                                  frame=args.frame, body_weight=args.body_weight, side=args.side,
                                  liner=_liner_options(args), out=args.out, overwrite=args.overwrite, quiet=args.quiet)
     return o.HipstressOptions(force=args.force, inclination_deg=args.inclination_deg, ce_deg=args.ce_deg,

@@ -176,11 +176,15 @@ class SimulateOptions:
 
 @dataclass(frozen=True)
 class LinerRunOptions:
-    """``msk liner``: a force history file (``columns``: three names or None), the frame the forces are expressed
+    """``msk liner``: a force history file (``columns``: three names or None; or, for an OpenSim JointReaction
+    output, ``joint`` with ``joint_on`` / ``joint_frame`` when it has several), the frame the forces are expressed
     in ('pelvis' or 'liner'), ``body_weight`` [N] when the file holds %BW, the side and the bearing."""
 
     forces: Path
     columns: tuple[str, str, str] | None = None
+    joint: str | None = None
+    joint_on: str | None = None
+    joint_frame: str | None = None
     frame: str = "pelvis"
     body_weight: float | None = None
     side: str = "r"
@@ -192,6 +196,10 @@ class LinerRunOptions:
     def __post_init__(self) -> None:
         if self.frame not in ("pelvis", "liner"):
             raise OptionError(f"force frame must be 'pelvis' or 'liner', got {self.frame!r}")
+        if self.joint is not None and self.columns is not None:
+            raise OptionError("give either --columns or --joint, not both")
+        if self.joint is None and (self.joint_on is not None or self.joint_frame is not None):
+            raise OptionError("--joint-on / --joint-frame choose among a --joint's columns: give --joint too")
         if self.side not in SIDES:
             raise OptionError(f"side must be one of {SIDES}, got {self.side!r}")
         if self.body_weight is not None:

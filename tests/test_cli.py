@@ -8,9 +8,9 @@ import json
 import numpy as np
 import pytest
 
-from msk.app import read_force_history
 from msk.cli import main
 from msk.errors import MotionFormatError
+from msk.io.force_history import read_force_history
 from msk.record.readback import read_replay
 from msk.record.tables import read_csv
 
@@ -229,3 +229,18 @@ def test_model_options_reach_the_model_and_the_summary(tmp_path, reference_dir):
     model = json.loads((out / "summary.json").read_text())["model"]
     assert model["hip_wraps"] is False and model["lai2017_glmax_tendons"] is False
     assert model["mass_kg"] is None
+
+
+def test_liner_on_an_opensim_joint_reaction_file_chooses_the_joint_never_silently(tmp_path, capsys, reference_dir):
+    """OpenSim's JointReaction output: no --joint lists the joints; --joint hip_r finds the hip's columns, which this
+    file expresses in the femur frame, so the liner (which needs the pelvis frame) says so instead of guessing."""
+    jr = reference_dir / "subject01_walk" / "opensim_gait2392_JointReaction_ReactionLoads.sto"
+    out = tmp_path / "out"
+    assert main(["liner", "--forces", str(jr), "--out", str(out), "--quiet", *SMALL_LINER]) == 2
+    err = capsys.readouterr().err
+    assert "hip_r" in err and "joint" in err
+    assert main(["liner", "--forces", str(jr), "--joint", "hip_r", "--joint-on", "femur_r", "--out", str(out),
+                 "--quiet", *SMALL_LINER]) == 2
+    err = capsys.readouterr().err
+    assert "pelvis frame" in err and "femur_r" in err
+    assert not out.exists()
