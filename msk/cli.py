@@ -187,18 +187,18 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
 
-    def one_line(message, category, filename, lineno, file=None, line=None):
-        print(f"msk {args.command}: warning: {message}", file=sys.stderr if file is None else file)
+    def one_line(message, category, filename, lineno, line=None):
+        return f"msk {args.command}: warning: {message}\n"
 
-    previous = warnings.showwarning
-    warnings.showwarning = one_line  # notes on the input are messages for the user, not code locations
+    previous = warnings.formatwarning
+    warnings.formatwarning = one_line  # notes on the input are messages for the user, not code locations
     try:
         return _run(args)
     except KeyboardInterrupt:  # Ctrl-C while starting up (imports, checks): nothing was written yet
         print(f"msk {args.command}: interrupted while starting; nothing was written", file=sys.stderr)
         return 130
     finally:
-        warnings.showwarning = previous
+        warnings.formatwarning = previous
 
 
 def _run(args: argparse.Namespace) -> int:

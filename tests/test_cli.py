@@ -244,3 +244,41 @@ def test_liner_on_an_opensim_joint_reaction_file_chooses_the_joint_never_silentl
     err = capsys.readouterr().err
     assert "pelvis frame" in err and "femur_r" in err
     assert not out.exists()
+
+
+def _rerun_from_written_files(out, tmp_path, name):
+    """Run msk simulate again on the OpenSim files a run wrote; returns the new folder."""
+    again = tmp_path / name
+    args = ["simulate", "--kinematics", str(out / "motion.mot"), "--out", str(again), "--quiet", "--no-liner",
+            "--no-replay"]
+    if (out / "grf.mot").exists():
+        args += ["--grf", str(out / "grf.mot"), "--external-loads", str(out / "external_loads.xml")]
+    assert main(args) == 0
+    return again
+
+
+def _hip_columns(folder):
+    table = read_csv(folder / "hip_contact.csv")
+    keep = [i for i, n in enumerate(table.names) if n.startswith(("hip_", "knee_"))]
+    return table.time, table.values[:, keep]
+
+
+def test_a_measured_trial_re_runs_from_the_files_it_wrote(trial_run, tmp_path):
+    """motion.mot (degrees) + grf.mot + external_loads.xml give the same hip and knee loads to float precision:
+    they hold the filtered, resampled motion, and say so in their header, so nothing is filtered twice."""
+    again = _rerun_from_written_files(trial_run, tmp_path, "again")  # only the model's coordinates: no warning
+    t0, v0 = _hip_columns(trial_run)
+    t1, v1 = _hip_columns(again)
+    np.testing.assert_allclose(t1, t0, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(v1, v0, rtol=1e-8, atol=1e-6)
+
+
+def test_a_builtin_motion_re_runs_from_the_files_it_wrote(tmp_path):
+    out = tmp_path / "stance"
+    assert main(["simulate", "one-leg-stance", "--frames", "21", "--out", str(out), "--quiet", "--no-liner",
+                 "--no-replay"]) == 0
+    again = _rerun_from_written_files(out, tmp_path, "again")
+    t0, v0 = _hip_columns(out)
+    t1, v1 = _hip_columns(again)
+    np.testing.assert_allclose(t1, t0, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(v1, v0, rtol=1e-8, atol=1e-6)

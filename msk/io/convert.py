@@ -338,6 +338,11 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
                   WORLD_FROM_OPENSIM @ os_rot, tuple(reactions), label, "; ".join(sources))
 
 
+#: header key of the files :func:`write_opensim_motion` writes: the motion in them is filtered and resampled
+#: already (OpenSim ignores unknown header keys).
+PROCESSED_KEY = "hipcontact_processed"
+
+
 def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str | os.PathLike[str] | None = None,
                         external_loads_path: str | os.PathLike[str] | None = None, *,
                         in_degrees: bool | None = None,
@@ -367,8 +372,15 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
         ``unknown_coordinates="drop"``. model_bodies: valid ``applied_to_body`` names.
     coordinate_ranges: ``name -> (low, high)`` [rad]; data beyond a range by more than ``RANGE_MARGIN_RAD``
         raise :class:`MotionFormatError` (catches files of models with other sign conventions); ``None`` skips.
+    A file written by :func:`write_opensim_motion` (header ``hipcontact_processed=yes``) holds a motion that was
+    already filtered and resampled: the default filters are not applied again, so it re-runs to the same result.
     """
     kin = read_opensim_table(kinematics_path)
+    if kin.header.get(PROCESSED_KEY) == "yes":  # our own output: filtered and resampled already, read it as it is
+        if filter_kinematics_hz == KINEMATICS_CUTOFF_HZ:
+            filter_kinematics_hz = None
+        if filter_grf_hz == GRF_CUTOFF_HZ:
+            filter_grf_hz = None
     spec = read_external_loads(external_loads_path) if external_loads_path is not None else None
     if grf_path is None and spec is not None:
         if spec.datafile is None:
@@ -425,7 +437,7 @@ def write_opensim_motion(motion: Motion, kinematics_path: str | os.PathLike[str]
     at it (relative to the .xml's folder)."""
     kin, grf, specs = opensim_tables_from_motion(motion)
     comments = [f"Written by hipcontact from {motion.source or motion.name}. Units are S.I. units (second, meters, "
-                "Newtons, ...); angles are in degrees."]
+                "Newtons, ...); angles are in degrees.", f"{PROCESSED_KEY}=yes"]
     write_opensim_table(kinematics_path, kin.time, kin.labels, kin.data, name=kin.name, in_degrees=True,
                         comments=comments, precision=precision)
     if grf is None or grf_path is None:
