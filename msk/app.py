@@ -225,7 +225,10 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
     stages["musculoskeletal"] = clock() - t0
     progress.close()
     t0 = clock()
+    from .plausibility import check_residuals
+
     summary = msk_summary(result)
+    summary["notes"] = check_residuals(result, model, source=motion.source or motion.name)
     summary["source"] = motion.source or motion.name
     summary["model"] = _model_entry(model)
     time = result.time

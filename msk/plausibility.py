@@ -1,4 +1,7 @@
-"""Plausibility of a hip force history given to ``msk liner``: loud notes instead of silently wrong pressures.
+"""Plausibility checks with loud notes instead of silently wrong results: the scale of a hip force history given
+to ``msk liner``, and the pelvis residuals of a simulation.
+
+Force histories:
 
 A hip contact force in daily activities lies between about 0.2 and 10 body weights (Bergmann et al. 2016,
 PLoS ONE 11:e0155612: 2-4 BW walking and rising, up to ~8-9 BW stumbling); a person weighs roughly 300-1500 N.
@@ -22,7 +25,8 @@ import numpy as np
 
 from .errors import MotionFormatError
 
-__all__ = ["ForceUnitWarning", "check_force_history", "REFERENCE_WEIGHT_N", "BW_RANGE"]
+__all__ = ["ForceUnitWarning", "check_force_history", "REFERENCE_WEIGHT_N", "BW_RANGE", "ResidualWarning",
+           "check_residuals", "RESIDUAL_FORCE_SHARE", "RESIDUAL_MOMENT_SHARE"]
 
 #: [N] a 75 kg reference person, for guesses when no body weight is given
 REFERENCE_WEIGHT_N = 75.0 * 9.81
@@ -64,4 +68,50 @@ def check_force_history(force_n: np.ndarray, *, source: str, body_weight_n: floa
                      f"person{unit} (columns are read as newtons; give --body-weight for a %BW file)")
     for note in notes:
         warnings.warn(note, ForceUnitWarning, stacklevel=2)
+    return notes
+
+
+#: Residual guidance (Hicks et al. 2015, J Biomech Eng 137:020905, "Is my model good enough?", as in OpenSim's RRA
+#: documentation): peak residual force under 5 % of the peak external force, residual moment under 1 % of the peak
+#: external force times the centre-of-mass height. Here the body weight stands for the peak external force of
+#: walking and rising (which is 1-1.3 BW), so the thresholds are a little stricter than the published ones.
+RESIDUAL_FORCE_SHARE = 0.05
+RESIDUAL_MOMENT_SHARE = 0.01
+
+
+class ResidualWarning(UserWarning):
+    """Pelvis residuals beyond the guidance: the kinematics and ground reactions do not agree with the model."""
+
+
+def check_residuals(result, model, *, source: str) -> list[str]:
+    """Notes (also :class:`ResidualWarning`) when a simulation's pelvis residuals exceed the guidance above.
+
+    result: :class:`msk.pipeline.SimulationResult`; model: its :class:`msk.model.MskModel` (for the centre-of-mass
+    height, read at the first frame).
+    """
+    import mujoco
+
+    weight = float(result.body_weight)
+    data = mujoco.MjData(model.model)
+    data.qpos[:] = result.states.qpos[0]
+    mujoco.mj_kinematics(model.model, data)
+    mujoco.mj_comPos(model.model, data)
+    com_height = float(data.subtree_com[0][2])
+    force = np.linalg.norm(result.residual_force, axis=1)
+    moment = np.linalg.norm(result.residual_moment, axis=1)
+    notes = []
+    f_lim, m_lim = RESIDUAL_FORCE_SHARE * weight, RESIDUAL_MOMENT_SHARE * weight * com_height
+    if force.max(initial=0.0) > f_lim:
+        k = int(np.argmax(force))
+        notes.append(f"{source}: pelvis residual force reaches {force[k]:.0f} N ({100 * force[k] / weight:.1f} % of "
+                     f"body weight) at t = {result.time[k]:.3f} s, beyond the {100 * RESIDUAL_FORCE_SHARE:.0f} % "
+                     f"guidance ({f_lim:.0f} N): kinematics, ground reactions and the model's mass do not agree "
+                     "(scale the model with --mass, or check the files)")
+    if moment.max(initial=0.0) > m_lim:
+        k = int(np.argmax(moment))
+        notes.append(f"{source}: pelvis residual moment reaches {moment[k]:.0f} N m at t = {result.time[k]:.3f} s, "
+                     f"beyond the guidance of {100 * RESIDUAL_MOMENT_SHARE:.0f} % of body weight x centre-of-mass "
+                     f"height ({m_lim:.1f} N m)")
+    for note in notes:
+        warnings.warn(note, ResidualWarning, stacklevel=2)
     return notes

@@ -80,7 +80,7 @@ def trial_run(tmp_path_factory, reference_dir):
     args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "0.6", "1.0", "--out", str(out), "--quiet", *SMALL_LINER]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 0
     return out
 
@@ -88,6 +88,11 @@ def trial_run(tmp_path_factory, reference_dir):
 def test_main_job_files_agree_with_each_other(trial_run):
     out = trial_run
     summary = json.loads((out / "summary.json").read_text())
+    # the shared trial needs ~130 N of pelvis residual force with the generic model: said, not silent
+    assert any("pelvis residual force" in n for n in summary["notes"])
+    residual = read_csv(out / "hip_contact.csv")
+    cols = [residual.names.index(f"pelvis_residual_f{a}") for a in "xyz"]
+    assert np.linalg.norm(residual.values[:, cols], axis=1).max() > 0.05 * summary["body_weight_n"]
     for key in ("body_weight_n", "n_frames", "hip_contact_peak_bw", "hip_contact_peak_time_s", "knee_contact_peak_bw",
                 "max_reserve_nm", "max_pelvis_residual_n", "so_seconds_per_frame", "liner_peak_pressure_mpa",
                 "liner_peak_time_s", "liner_contact_area_pct_at_peak", "liner_edge_loading_frames",
@@ -142,7 +147,7 @@ def test_interrupted_run_leaves_no_partial_files(tmp_path, monkeypatch, referenc
     args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "0.6", "0.7", "--out", str(out), "--quiet", *SMALL_LINER]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 130
     assert not out.exists(), "an interrupted first run leaves no result folder"
     assert not list(tmp_path.iterdir()), f"hidden parts left behind: {list(tmp_path.iterdir())}"
@@ -158,7 +163,7 @@ def test_interrupted_overwrite_keeps_the_previous_result_set(tmp_path, monkeypat
     args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "0.6", "0.7", "--out", str(out), "--quiet", *SMALL_LINER]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 0
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     assert {"summary.json", "liner_contact.csv", "replay.rrd", "motion.mot"} <= set(before)
@@ -168,13 +173,13 @@ def test_interrupted_overwrite_keeps_the_previous_result_set(tmp_path, monkeypat
 
     monkeypatch.setattr(record, "record_replay", interrupted)
     capsys.readouterr()
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main([*args, "--overwrite", "--criterion", "min-hip-force"]) == 130
     assert "holds the previous results, untouched" in capsys.readouterr().err
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     assert [p.name for p in tmp_path.iterdir()] == ["out"]
     monkeypatch.undo()
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main([*args, "--overwrite", "--no-liner", "--no-replay"]) == 0
     names = {p.name for p in out.iterdir()}
     assert "summary.json" in names and not names & {"liner_contact.csv", "replay.rrd"}
@@ -186,7 +191,7 @@ def test_natural_hip_run_reports_cartilage_and_analytic_model(tmp_path, referenc
     args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "1.2", "1.35", "--out", str(out), "--quiet", "--hip", "natural", "--no-replay"]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 0
     summary = json.loads((out / "summary.json").read_text())
     table = read_csv(out / "cartilage_contact.csv")
@@ -224,7 +229,7 @@ def test_model_options_reach_the_model_and_the_summary(tmp_path, reference_dir):
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "0.6", "0.65", "--out", str(out), "--quiet", "--no-liner", "--no-replay",
             "--rajagopal-glmax", "--myoleg-paths"]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 0
     model = json.loads((out / "summary.json").read_text())["model"]
     assert model["hip_wraps"] is False and model["lai2017_glmax_tendons"] is False
@@ -266,7 +271,8 @@ def _hip_columns(folder):
 def test_a_measured_trial_re_runs_from_the_files_it_wrote(trial_run, tmp_path):
     """motion.mot (degrees) + grf.mot + external_loads.xml give the same hip and knee loads to float precision:
     they hold the filtered, resampled motion, and say so in their header, so nothing is filtered twice."""
-    again = _rerun_from_written_files(trial_run, tmp_path, "again")  # only the model's coordinates: no warning
+    with pytest.warns(UserWarning, match="pelvis residual"):  # the same residuals, said again
+        again = _rerun_from_written_files(trial_run, tmp_path, "again")
     t0, v0 = _hip_columns(trial_run)
     t1, v1 = _hip_columns(again)
     np.testing.assert_allclose(t1, t0, rtol=0, atol=1e-12)
