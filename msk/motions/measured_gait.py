@@ -1,0 +1,221 @@
+"""The built-in ``gait``: one measured stride (OpenSim's Moco walking example), closed into a periodic cycle.
+
+Data (``assets/moco_walk/``, Apache-2.0, origin in its ``ORIGIN.md``): RRA coordinates of one subject at 1 kHz over
+0.45-1.799 s, and two force plates at 2 kHz over 0-2.389 s. The right foot strikes the ground at 0.267 s and
+1.412 s (vertical force rising through :data:`CONTACT_N`), the left at 0.836 s and 1.981 s: one stride lasts
+``T`` = 1.145 s, but the coordinates hold no complete heel-strike-to-heel-strike stride of either leg (they start in
+right mid-stance). So:
+
+Cut
+    The window ``[t0, t0 + T]`` with ``t0`` = :data:`WINDOW_START_S` (0.5 s) holds one full cycle, kept clear of the
+    data's first and last 50 ms, where the zero-lag filter and the spline's end conditions are least reliable (the
+    closure needs the data up to ``t0 + T +`` :data:`BLEND_S`). The studied leg's cycle starts at its heel strike
+    inside the window (right 1.412 s, left 0.836 s); phase ``u`` in ``[0, 1]`` reads the window at
+    ``t0 + ((t_HS + u T - t0) mod T)``: for the right leg the cycle runs from 1.412 s to the window's end (1.644 s),
+    then continues from 0.5 s to 1.412 s. The seam falls in the right leg's mid-stance.
+
+Closure
+    Walking is not exactly periodic: one stride later each coordinate is a little off its value (drift: the
+    pelvis wanders ~1.5 cm sideways in a stride) and its rate. Two steps close the window, each changing no
+    acceleration it does not have to: (1) the value mismatch ``d0 = q(t0 + T) - q(t0)`` (less the stride's forward
+    advance for the progression) is removed by a linear ramp over the whole window (no acceleration at all);
+    (2) over the window's first :data:`BLEND_S` the signal is blended into its own continuation one stride later,
+    ``q_c(t) = q(t) + (1 - w) (q(t + T) - q(t))`` with the quintic smooth step ``w`` (0 to 1, first and second
+    derivatives zero at both ends). At the seam ``q_c`` and its first two derivatives then agree, so the cycle is
+    twice continuously differentiable (inverse dynamics sees no jump). :class:`StrideCut` reports the largest
+    change per coordinate.
+
+Filter and sampling
+    The coordinates are low-pass filtered first (4th-order zero-lag Butterworth at the reader's 6 Hz, as for any
+    measured trial), then sampled on ``n_frames`` phases, the last repeating the first (one periodic cycle).
+
+Scaling to the model
+    The subject's legs are longer than the generic model's (hip-to-ankle joint distance 0.864 m, from
+    ``subject_walk_scaled.osim``: femur 0.3989 m + tibia 0.4652 m). Joint angles are kept; the pelvis path
+    (progression, vertical and lateral excursions) is scaled by the leg-length ratio ``s`` (the walking of a
+    geometrically similar, shorter person at the same Froude number), and the pelvis is lowered until the lowest
+    point of either sole over the cycle touches the floor.
+
+Ground reactions
+    From the model's own whole-body dynamics (:func:`msk.motions.grf.with_ground_reactions`), so the pelvis
+    residuals are round-off, shared between the feet in the proportion in which the force plates share the
+    vertical load at that instant, with each foot's reference point moving heel to toe over its measured stance.
+    The plates themselves validate the result (``tests/msk/test_measured_gait.py``): the model's vertical force
+    humps against the plates'.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from scipy import signal as sps
+from scipy.interpolate import CubicSpline
+
+from ..io.convert import GRF_CUTOFF_HZ, KINEMATICS_CUTOFF_HZ, PELVIS_COORDINATES, motion_from_opensim
+from ..io.opensim import MotionWarning, OpenSimTable, read_opensim_table
+from ..motion import Motion
+
+__all__ = ["DATA_DIR", "SUBJECT_LEG_LENGTH_M", "CONTACT_N", "StrideCut", "stride_closure", "measured_gait"]
+
+DATA_DIR = Path(__file__).resolve().parents[2] / "assets" / "moco_walk"
+#: [m] hip-to-ankle joint distance of the trial's subject (subject_walk_scaled.osim: femur 0.3989 + tibia 0.4652)
+SUBJECT_LEG_LENGTH_M = 0.3988529689622225 + 0.46517425728
+#: [N] a foot is on the ground while its plate's vertical force exceeds this
+CONTACT_N = 20.0
+#: forward pelvis translation keeps its stride advance (OpenSim ground x)
+_PROGRESSION = "pelvis_tx"
+#: [s] length of the blend that closes the cycle, and the start of the cut window
+BLEND_S = 0.1
+WINDOW_START_S = 0.5
+
+
+@dataclass(frozen=True)
+class StrideCut:
+    """Where the cycle comes from: heel strikes [s] of the studied leg, the stride time T [s], the data window
+    start [s], and the largest closure correction per coordinate (name -> value, rad or m)."""
+
+    side: str
+    heel_strikes_s: tuple[float, ...]
+    period_s: float
+    window_start_s: float
+    closure: dict
+
+
+def _lowpass(t: np.ndarray, x: np.ndarray, cutoff_hz: float) -> np.ndarray:
+    fs = 1.0 / float(np.median(np.diff(t)))
+    b, a = sps.butter(4, cutoff_hz / (0.5 * fs))
+    return sps.filtfilt(b, a, x, axis=0)
+
+
+def _contacts(t: np.ndarray, fz: np.ndarray) -> list[tuple[float, float]]:
+    """(start, end) [s] of each interval with vertical force above CONTACT_N (ends at the data's edges kept)."""
+    on = fz > CONTACT_N
+    edges = np.diff(np.concatenate([[0], on.astype(int), [0]]))
+    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
+    return [(float(t[a]), float(t[b])) for a, b in zip(starts, ends)]
+
+
+def _plates(data_dir: Path) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    grf = read_opensim_table(data_dir / "grf_walk.mot")
+    fz = {s: _lowpass(grf.time, grf.column(f"ground_force_{s}_vy"), GRF_CUTOFF_HZ) for s in ("r", "l")}
+    return grf.time, fz
+
+
+def _smoothstep(x: np.ndarray) -> np.ndarray:
+    x = np.clip(x, 0.0, 1.0)
+    return x**3 * (10.0 - 15.0 * x + 6.0 * x**2)
+
+
+def stride_closure(spline: CubicSpline, t: np.ndarray, t0: float, period: float, advance: float = 0.0,
+                   blend: float = BLEND_S) -> np.ndarray:
+    """The signal ``spline`` at times ``t`` in ``[t0, t0 + period]``, closed into one periodic cycle (up to
+    ``advance`` per stride) by a linear ramp and a blend over the window's first ``blend`` seconds (module
+    docstring); needs the data up to ``t0 + period + blend``."""
+    t = np.asarray(t, dtype=float)
+    d0 = float(spline(t0 + period) - spline(t0)) - advance
+
+    def ramped(x):
+        return spline(x) - d0 * (x - t0) / period
+
+    w = _smoothstep((t - t0) / blend)
+    later = ramped(np.minimum(t + period, spline.x[-1])) - advance
+    q = ramped(t)
+    return q + (1.0 - w) * (later - q)
+
+
+def measured_gait(model, side: str = "r", n_frames: int = 201, *, data_dir: Path = DATA_DIR) -> tuple[Motion,
+                                                                                                      StrideCut]:
+    """The measured stride of the ``side`` leg on ``model`` (see the module docstring), with ground reactions."""
+    from .grf import sole_points, with_ground_reactions
+
+    grf_time, fz = _plates(data_dir)
+    with warnings.catch_warnings():  # the file's header miscounts its columns (a known caveat): read as OpenSim does
+        warnings.simplefilter("ignore", MotionWarning)
+        kin = read_opensim_table(data_dir / "coordinates.sto")
+    from ..io.convert import _plain_labels
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", MotionWarning)
+        kin = _plain_labels(kin)
+    t = kin.time
+    strikes = tuple(a for a, _b in _contacts(grf_time, fz[side]) if a > grf_time[0])
+    if len(strikes) < 2:
+        raise ValueError(f"the plates hold fewer than two heel strikes of the {side} foot")
+    period = float(strikes[1] - strikes[0])
+    keep = [c for c in kin.labels if c in model.coordinate_names or c in PELVIS_COORDINATES]
+    splines = {}
+    for name in keep:
+        x = _lowpass(t, kin.column(name), KINEMATICS_CUTOFF_HZ)
+        sp = CubicSpline(t, x)
+        advance = 0.0
+        if name == _PROGRESSION:  # mean forward speed x stride time
+            advance = float(np.polyfit(t, x, 1)[0]) * period
+        splines[name] = (sp, advance)
+    window_start = WINDOW_START_S
+    if window_start + period + BLEND_S > t[-1] - 0.05 or window_start < t[0]:
+        raise ValueError(f"the coordinates span {t[0]:g}-{t[-1]:g} s: no {period:.3f} s stride from "
+                         f"{window_start:g} s with a {BLEND_S:g} s blend")
+    start = next(s for s in strikes if window_start <= s <= window_start + period)
+    u = np.linspace(0.0, 1.0, n_frames)
+    offset = start + u * period - window_start
+    t_data = window_start + np.mod(offset, period)  # the last frame (u = 1) reads the first one's instant
+    closure, columns = {}, []
+    dense = np.linspace(window_start, window_start + period, 2001)
+    for name in keep:
+        sp, advance = splines[name]
+        closure[name] = float(np.max(np.abs(stride_closure(sp, dense, window_start, period, advance) - sp(dense))))
+        values = stride_closure(sp, t_data, window_start, period, advance)
+        if advance:  # frames read from the window's first part come one stride later
+            values = values + np.where(offset >= period, advance, 0.0)
+        columns.append(values)
+    data = np.column_stack(columns)
+    # the pelvis path scaled to the model's legs, relative to the first frame
+    s = _leg_length(model, side) / SUBJECT_LEG_LENGTH_M
+    for name in ("pelvis_tx", "pelvis_ty", "pelvis_tz"):
+        if name in keep:
+            k = keep.index(name)
+            data[:, k] = data[0, k] + s * (data[:, k] - data[0, k])
+    table = OpenSimTable(u * period, tuple(keep), data, False, name="gait (measured, moco_walk)")
+    with warnings.catch_warnings():  # subtalar and mtp are not in the trial (welded in its model): held at 0
+        warnings.simplefilter("ignore", MotionWarning)
+        motion = motion_from_opensim(table, in_degrees=False, filter_kinematics_hz=None, filter_grf_hz=None,
+                                     model_coordinates=model.coordinate_names, coordinate_ranges=None,
+                                     name="gait", unknown_coordinates="drop")
+    # lower the pelvis until the lowest sole point over the cycle touches the floor
+    sides = ("r", "l")
+    ends = np.concatenate([sole_points(model, motion, sides, f) for f in (0.0, 1.0)], axis=1)
+    lowest = float(ends[:, :, 2].min())
+    pelvis = motion.pelvis_position - np.array([0.0, 0.0, lowest])
+    motion = Motion(motion.time, motion.coordinate_names, motion.coordinates, pelvis, motion.pelvis_rotation, (),
+                    "gait", f"{data_dir / 'coordinates.sto'} (one {side} stride, closed; see msk.motions."
+                    "measured_gait)", 100.0 * u)
+    weights, fraction = _load_sharing(grf_time, fz, t_data, sides)
+    cut = StrideCut(side, strikes, period, window_start, closure)
+    return with_ground_reactions(model, motion, sides, weights, fraction), cut
+
+
+def _load_sharing(grf_time, fz, t_data, sides) -> tuple[np.ndarray, np.ndarray]:
+    """Each foot's share of the plates' vertical load at the cycle's instants, and its stance progress (0-1)."""
+    loads = np.column_stack([np.clip(np.interp(t_data, grf_time, fz[s]), 0.0, None) for s in sides])
+    loads[loads < CONTACT_N] = 0.0
+    total = loads.sum(axis=1, keepdims=True)
+    if np.any(total <= 0):
+        raise ValueError("a frame of the cycle has neither foot on a plate")
+    fraction = np.full(loads.shape, 0.5)
+    for i, s in enumerate(sides):
+        for a, b in _contacts(grf_time, fz[s]):
+            inside = (t_data >= a) & (t_data <= b)
+            fraction[inside, i] = (t_data[inside] - a) / max(b - a, 1e-9)
+    return loads / total, fraction
+
+
+def _leg_length(model, side: str) -> float:
+    """[m] hip-to-ankle joint distance of the model at its default pose."""
+    m = model.model
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    return float(np.linalg.norm(d.xpos[model.body_id(f"femur_{side}")] - d.xpos[model.body_id(f"talus_{side}")]))
