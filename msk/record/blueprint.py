@@ -2,7 +2,8 @@
 
 Layout: the 3-D scene on the left, above a view of the bearing surface alone (in its own frame); on the
 right, tabs of time-series plots (hip force %BW, pressure MPa, contact
-area %, reserves and residual, all series) above the summary text. The time panel starts on ``cycle_pct``.
+area %, reserves and residual, all series) above the summary text. The time panel starts on ``cycle_pct_x100``
+(the cycle in hundredths of a percent).
 
 Regenerate the shipped file with ``python scripts/write_blueprint.py`` (writes assets/replay_blueprint.rbl).
 """
@@ -16,7 +17,7 @@ from pathlib import Path
 import rerun.blueprint as rrb
 
 from ..io.atomic import atomic_path
-from .entities import ENTITY_CONTACT, ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD
+from .entities import ENTITY_CONTACT, ENTITY_PLOTS, ENTITY_SUMMARY, ENTITY_WORLD, TIMELINE_CYCLE
 
 __all__ = ["replay_blueprint", "write_blueprint", "DEFAULT_BLUEPRINT_PATH", "main"]
 
@@ -53,7 +54,7 @@ def replay_blueprint() -> rrb.Blueprint:
             rrb.Vertical(plots, rrb.TextDocumentView(name="Summary", origin=f"/{ENTITY_SUMMARY}"), row_shares=[3, 1]),
             column_shares=[3, 2],
         ),
-        rrb.TimePanel(timeline="cycle_pct"),
+        rrb.TimePanel(timeline=TIMELINE_CYCLE),
         collapse_panels=False,
     )
 

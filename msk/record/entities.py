@@ -14,6 +14,8 @@ __all__ = [
     "ENTITY_HIP_FORCE_PLOT",
     "ENTITY_SUMMARY",
     "TIMELINES",
+    "TIMELINE_CYCLE",
+    "CYCLE_TIMELINE_SCALE",
 ]
 
 ENTITY_WORLD = "world"
@@ -26,4 +28,8 @@ ENTITY_COLORBAR = "world/contact/colorbar"
 ENTITY_PLOTS = "plots"
 ENTITY_HIP_FORCE_PLOT = "plots/hip_force_bw/world"
 ENTITY_SUMMARY = "summary"
-TIMELINES = ("frame", "time", "cycle_pct")
+#: sequence timeline of the cycle in hundredths of a percent (5050 == 50.50 %): rerun timelines are integer
+#: sequences or times; a duration would read as "+50.5s" and whole percents would merge frames of long runs.
+TIMELINE_CYCLE = "cycle_pct_x100"
+CYCLE_TIMELINE_SCALE = 100
+TIMELINES = ("frame", "time", TIMELINE_CYCLE)

@@ -19,9 +19,9 @@ Entity paths (all static geometry logged once; per frame only transforms, colour
     /plots/<key>                    Scalars, one entity per ``scalars`` key (e.g. "pressure_mpa/peak")
     /summary                        TextDocument (markdown)                                         static
 
-Timelines: ``frame`` (sequence 0..n-1), ``time`` (duration, seconds) and ``cycle_pct`` (duration timeline whose
-*seconds* value is the percent of the cycle: rerun timelines are integers or times, and a duration keeps
-fractional percents such as 50.5 exactly; the viewer shows it as "50.5s" meaning 50.5 %).
+Timelines: ``frame`` (sequence 0..n-1), ``time`` (duration, seconds) and ``cycle_pct_x100`` (sequence: the
+percent of the cycle times 100, rounded, so 5050 reads as 50.50 %; rerun 0.41 has no fractional numeric timeline,
+and a duration timeline would show "+50.5s").
 Scalars are sent in bulk with ``send_columns``; nothing is logged frame by frame in Python.
 
 Standard ``scalars`` keys the shipped blueprint (assets/replay_blueprint.rbl) arranges: ``hip_force_bw/<frame>``
@@ -32,8 +32,6 @@ Standard ``scalars`` keys the shipped blueprint (assets/replay_blueprint.rbl) ar
 from __future__ import annotations
 
 import os
-import socket
-import urllib.parse
 import uuid
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -45,6 +43,8 @@ from ..errors import MskError
 from ..io.atomic import atomic_path
 from .colormap import PressureScale
 from .entities import (
+    CYCLE_TIMELINE_SCALE,
+    TIMELINE_CYCLE,
     ENTITY_BODIES,
     ENTITY_COLORBAR,
     ENTITY_CONTACT,
@@ -59,10 +59,15 @@ from .entities import (
 )
 from .rerun_parts import check_frames, check_scalars, log_bodies, log_contact, log_hip_force, log_muscles, log_scalars
 from .scene import BodyPoses, MusclePaths
+from .sinks import DEFAULT_VIEWER_PORT, PipedFile, ReplayError, ReplayWriteError, ViewerError, check_spawn, check_viewer
 
 __all__ = [
     "record_replay",
     "check_viewer",
+    "check_spawn",
+    "ReplayError",
+    "ReplayWriteError",
+    "ViewerError",
     "ENTITY_WORLD",
     "ENTITY_BODIES",
     "ENTITY_MUSCLES",
@@ -74,39 +79,14 @@ __all__ = [
     "ENTITY_HIP_FORCE_PLOT",
     "ENTITY_SUMMARY",
     "TIMELINES",
+    "TIMELINE_CYCLE",
 ]
 
 
 #: [s] how long streaming to a viewer may take to drain before the run goes on (the .rrd is already saved).
 VIEWER_FLUSH_TIMEOUT_S = 60.0
-
-
-def _grpc_url(address: str) -> str:
-    """``host:port`` -> ``rerun+http://host:port/proxy``; full rerun URLs pass unchanged."""
-    if "://" in address:
-        return address
-    if ":" not in address:
-        raise ValueError(f"connect: expected HOST:PORT or a rerun+http:// URL, got {address!r}")
-    return f"rerun+http://{address}/proxy"
-
-
-def check_viewer(address: str, timeout_s: float = 3.0) -> str:
-    """Raise MskError unless something accepts TCP connections at the address's host and port.
-
-    rerun's gRPC sink never reports an unreachable viewer: it retries, and a flush waits for it forever.
-    address: ``HOST:PORT`` or a rerun URL; returns the rerun URL.
-    """
-    url = _grpc_url(address)
-    parsed = urllib.parse.urlsplit(url)
-    host, port = parsed.hostname, parsed.port
-    if host is None or port is None:
-        raise ValueError(f"connect: cannot read a host and port from {url!r}")
-    try:
-        socket.create_connection((host, port), timeout=timeout_s).close()
-    except OSError as exc:
-        raise MskError(f"no rerun viewer is listening at {host}:{port} ({exc}); start one with `rerun` "
-                       "or drop --connect") from None
-    return url
+#: [s] how long writing the .rrd may take to drain (the pipe copy never blocks on a failed write, see sinks.py).
+FILE_FLUSH_TIMEOUT_S = 600.0
 
 
 def record_replay(
@@ -158,6 +138,8 @@ def record_replay(
         span = time[-1] - time[0]
         cycle_percent = 100.0 * (time - time[0]) / span if span > 0 else np.zeros(n)
     cycle_percent = check_frames("cycle_percent", cycle_percent, n, ())
+    if not np.all(np.isfinite(cycle_percent)):
+        raise ValueError(f"cycle_percent: non-finite value at frame {int(np.flatnonzero(~np.isfinite(cycle_percent))[0])}")
     for name, value in (("bodies", bodies), ("muscles", muscles)):
         if value is not None and value.n_frames != n:
             raise ValueError(f"{name}: {value.n_frames} frames, but time has {n}")
@@ -195,53 +177,70 @@ def record_replay(
 
         blueprint = replay_blueprint()
 
-    def log_all(rec: rr.RecordingStream) -> None:
+    def log_all(rec: rr.RecordingStream, check=lambda: None) -> None:
+        """Log everything; ``check()`` runs between parts (raises to stop early, e.g. on a failed file write)."""
         rec.send_blueprint(blueprint, make_active=True, make_default=True)
         idx = [
             rr.TimeColumn("frame", sequence=np.arange(n)),
             rr.TimeColumn("time", duration=time),
-            rr.TimeColumn("cycle_pct", duration=cycle_percent),
+            rr.TimeColumn(TIMELINE_CYCLE, sequence=np.rint(cycle_percent * CYCLE_TIMELINE_SCALE).astype(np.int64)),
         ]
         rec.log(ENTITY_WORLD, rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True, strict=True)
         if bodies is not None:
             log_bodies(rec, idx, bodies)
+            check()
         if muscles is not None:
             log_muscles(rec, idx, muscles)
+            check()
         if f is not None:
             log_hip_force(rec, idx, f, o, arrow_m_per_bw)
         text = summary_markdown
         if contact is not None:
             vertices, faces, p, wfc, scale = contact
-            log_contact(rec, idx, vertices, faces, p, wfc, scale, pressure_coloring)
+            log_contact(rec, idx, vertices, faces, p, wfc, scale, pressure_coloring, check=check)
             text = (text + "\n\n" if text else "") + scale.legend_markdown()
         log_scalars(rec, idx, series)
         rec.log(ENTITY_SUMMARY, rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True, strict=True)
 
     rid = recording_id or uuid.uuid4().hex
-
-    def stream(sinks: list, flush_timeout_s: float = 1e38) -> None:
-        rec = rr.RecordingStream(application_id, recording_id=rid)
-        rec.set_sinks(*sinks)
-        try:
-            log_all(rec)
-        finally:  # close the sinks even on error, so nothing writes to a (deleted) temporary file later
-            rec.flush(timeout_sec=flush_timeout_s)
-            rec.disconnect()
+    viewer_urls = []
+    viewer_exe = check_spawn() if spawn else None  # refuse at once (no viewer, no display), before writing
+    if connect is not None:
+        viewer_urls.append(check_viewer(connect))
 
     if path is not None:
-        with atomic_path(path) as tmp:
-            stream([rr.FileSink(tmp)])
-    viewers = []
-    if spawn:
-        rr.spawn(connect=False)
-        viewers.append(rr.GrpcSink())
-    if connect is not None:
-        url = check_viewer(connect)
-        viewers.append(rr.GrpcSink(url))
-    if viewers:  # a second pass, so a viewer that cannot be reached never costs the saved file
+        with atomic_path(path) as tmp, PipedFile(tmp, shown=path) as pipe:
+            rec = rr.RecordingStream(application_id, recording_id=rid)
+            rec.set_sinks(rr.FileSink(pipe.path))
+            try:
+                log_all(rec, pipe.check)
+            finally:
+                _flush(rec, FILE_FLUSH_TIMEOUT_S, lambda exc: ReplayWriteError(
+                    f"writing the replay {path} did not finish within {FILE_FLUSH_TIMEOUT_S:g} s ({exc})"))
+    if spawn or viewer_urls:  # a second pass, so a viewer that cannot be reached never costs the saved file
+        rec = rr.RecordingStream(application_id, recording_id=rid)
+        saved = f"the replay was saved to {path}" if path is not None else "nothing was saved"
+        if spawn:
+            try:
+                rr.spawn(port=DEFAULT_VIEWER_PORT, connect=False, hide_welcome_screen=True, executable_path=viewer_exe,
+                         recording=rec)  # rr.spawn() without recording= ignores this (non-global) stream
+            except (RuntimeError, OSError) as exc:
+                raise ViewerError(f"--spawn: the rerun viewer did not start ({exc}); {saved}") from exc
+            viewer_urls.insert(0, check_viewer(f"127.0.0.1:{DEFAULT_VIEWER_PORT}", timeout_s=10.0))
+        rec.set_sinks(*[rr.GrpcSink(url) for url in dict.fromkeys(viewer_urls)])
         try:
-            stream(viewers, flush_timeout_s=VIEWER_FLUSH_TIMEOUT_S)
-        except RuntimeError as exc:
-            saved = f"the replay was saved to {path}" if path is not None else "nothing was saved"
-            raise MskError(f"streaming to the rerun viewer failed ({exc}); {saved}") from exc
+            log_all(rec)
+        finally:
+            _flush(rec, VIEWER_FLUSH_TIMEOUT_S, lambda exc: ViewerError(
+                f"streaming to the rerun viewer did not finish within {VIEWER_FLUSH_TIMEOUT_S:g} s ({exc}); {saved}"))
     return None if path is None else Path(path)
+
+
+def _flush(rec: rr.RecordingStream, timeout_s: float, error) -> None:
+    """Bounded flush, then close the sinks. After a timed-out flush rerun's disconnect can wait forever, so the
+    stream is then left open and ``error(exc)`` (a ReplayError) is raised instead."""
+    try:
+        rec.flush(timeout_sec=timeout_s)
+    except RuntimeError as exc:
+        raise error(exc) from exc
+    rec.disconnect()

@@ -167,29 +167,40 @@ def log_hip_force(rec, idx, hip_force_bw: np.ndarray, origin: np.ndarray, arrow_
     rec.log(ENTITY_HIP_FORCE_PLOT, rr.SeriesLines(names=names), static=True, strict=True)
 
 
-def _face_to_vertex(faces: np.ndarray, n_vertices: int, face_values: np.ndarray, areas: np.ndarray) -> np.ndarray:
-    """Area-weighted average of the faces around each vertex: (n, f) -> (n, v)."""
+def _face_to_vertex_matrix(faces: np.ndarray, n_vertices: int, areas: np.ndarray):
+    """Sparse (v, f) matrix of the area-weighted average of the faces around each vertex."""
     import scipy.sparse as sp
 
     rows = faces.ravel()
     cols = np.repeat(np.arange(len(faces)), 3)
     w = sp.csr_matrix((np.repeat(areas, 3), (rows, cols)), shape=(n_vertices, len(faces)))
     total = np.asarray(w.sum(axis=1)).ravel()
-    w = sp.diags(np.divide(1.0, total, out=np.zeros_like(total), where=total > 0)) @ w
-    return np.asarray((w @ face_values.T).T)
+    return sp.diags(np.divide(1.0, total, out=np.zeros_like(total), where=total > 0)) @ w
 
 
-def log_contact(rec, idx, vertices, faces, face_pressure_pa, world_from_contact, scale, coloring) -> None:
+#: [bytes] at most this much colour data per sent chunk of frames: memory stays flat in the number of frames
+CONTACT_CHUNK_BYTES = 32 * 2**20
+
+
+def log_contact(rec, idx, vertices, faces, face_pressure_pa, world_from_contact, scale, coloring, *,
+                check=lambda: None, chunk_bytes: int | None = None) -> None:
+    """Static surface, then per-frame vertex colours sent in chunks of frames (each <= ``chunk_bytes`` of colour);
+    ``check()`` runs after each chunk."""
     n = len(face_pressure_pa)
     tri = vertices[faces]
     if coloring == "face":  # unshared vertices: each face shows exactly its own pressure
         verts = tri.reshape(-1, 3)
         tris = np.arange(len(verts), dtype=np.uint32).reshape(-1, 3)
-        colors = np.repeat(scale.colors(face_pressure_pa), 3, axis=1)  # (n, 3f)
+
+        def colors_of(p):
+            return np.repeat(scale.colors(p), 3, axis=1)  # (k, 3f)
     elif coloring == "vertex":  # shared vertices, smooth: area-weighted average of adjacent faces
         areas = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
         verts, tris = vertices, faces.astype(np.uint32)
-        colors = scale.colors(_face_to_vertex(faces, len(vertices), face_pressure_pa, areas))
+        averaging = _face_to_vertex_matrix(faces, len(vertices), areas)
+
+        def colors_of(p):
+            return scale.colors(np.asarray((averaging @ p.T).T))
     else:
         raise ValueError(f"pressure_coloring must be 'face' or 'vertex', got {coloring!r}")
     if world_from_contact.ndim == 2:
@@ -213,17 +224,40 @@ def log_contact(rec, idx, vertices, faces, face_pressure_pa, world_from_contact,
         static=True,
         strict=True,
     )
-    rec.send_columns(
-        ENTITY_CONTACT_SURFACE,
-        indexes=idx,
-        columns=[
-            _column(
-                rr.Mesh3D.descriptor_vertex_colors(), pa.array(colors.ravel(), pa.uint32()), np.full(n, colors.shape[1])
-            )
-        ],
-        strict=True,
-    )
     _log_colorbar(rec, vertices, scale)
+    step = max(1, int((chunk_bytes or CONTACT_CHUNK_BYTES) // (4 * len(verts))))
+    for lo in range(0, n, step):
+        hi = min(n, lo + step)
+        colors = colors_of(face_pressure_pa[lo:hi])
+        rec.send_columns(
+            ENTITY_CONTACT_SURFACE,
+            indexes=[_slice_time_column(c, lo, hi) for c in idx],
+            columns=[
+                _column(rr.Mesh3D.descriptor_vertex_colors(), pa.array(colors.ravel(), pa.uint32()),
+                        np.full(hi - lo, colors.shape[1]))
+            ],
+            strict=True,
+        )
+        del colors
+        check()
+
+
+class _TimeSlice:
+    """Rows lo:hi of an ``rr.TimeColumn`` (rerun's TimeColumnLike protocol: a name and an arrow array)."""
+
+    def __init__(self, column: rr.TimeColumn, lo: int, hi: int) -> None:
+        self._name = column.timeline_name()
+        self._array = column.as_arrow_array().slice(lo, hi - lo)
+
+    def timeline_name(self) -> str:
+        return self._name
+
+    def as_arrow_array(self) -> pa.Array:
+        return self._array
+
+
+def _slice_time_column(column: rr.TimeColumn, lo: int, hi: int) -> _TimeSlice:
+    return _TimeSlice(column, lo, hi)
 
 
 def _log_colorbar(rec, vertices: np.ndarray, scale: PressureScale, n_boxes: int = 16) -> None:

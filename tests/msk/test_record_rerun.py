@@ -59,9 +59,10 @@ def test_entities_and_timelines(replay, synthetic):
     for entity in expected_temporal:
         frames = data["/" + entity].frames
         assert frames["frame"] == list(range(N)), entity
-        # duration timelines hold integer nanoseconds (rerun truncates seconds * 1e9); cycle_pct: 1 s == 1 %
+        # duration timelines hold integer nanoseconds (rerun truncates seconds * 1e9); the cycle is a sequence of
+        # hundredths of a percent (0.25 % steps survive exactly)
         np.testing.assert_array_equal(frames["time"], (synthetic["time"] * 1e9).astype(np.int64))
-        np.testing.assert_array_equal(frames["cycle_pct"], (synthetic["cycle_percent"] * 1e9).astype(np.int64))
+        np.testing.assert_array_equal(frames["cycle_pct_x100"], np.rint(synthetic["cycle_percent"] * 100))
     for entity in ["world", r"world/bodies/femur\ r/bone", "world/contact", "world/contact/colorbar", "summary"]:
         assert data["/" + entity].static, entity
     reader = rr.chunk.RrdReader(path)
@@ -217,7 +218,7 @@ def test_shipped_blueprint_loads_and_matches_code(tmp_path):
     assert views["Hip replay"] == ("3D", "/world")
     assert views["Hip force (%BW)"] == ("TimeSeries", "/plots/hip_force_bw")
     assert views["Summary"] == ("TextDocument", "/summary")
-    assert shipped["/time_panel"].frames["TimePanelBlueprint:timeline"][-1] == ["cycle_pct"]
+    assert shipped["/time_panel"].frames["TimePanelBlueprint:timeline"][-1] == ["cycle_pct_x100"]
     assert isinstance(replay_blueprint(), rr.blueprint.Blueprint)
 
 
