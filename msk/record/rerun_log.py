@@ -39,12 +39,10 @@ from pathlib import Path
 import numpy as np
 import rerun as rr
 
-from ..errors import MskError
 from ..io.atomic import atomic_path
 from .colormap import PressureScale
 from .entities import (
     CYCLE_TIMELINE_SCALE,
-    TIMELINE_CYCLE,
     ENTITY_BODIES,
     ENTITY_COLORBAR,
     ENTITY_CONTACT,
@@ -55,6 +53,7 @@ from .entities import (
     ENTITY_PLOTS,
     ENTITY_SUMMARY,
     ENTITY_WORLD,
+    TIMELINE_CYCLE,
     TIMELINES,
 )
 from .rerun_parts import check_frames, check_scalars, log_bodies, log_contact, log_hip_force, log_muscles, log_scalars
@@ -139,7 +138,8 @@ def record_replay(
         cycle_percent = 100.0 * (time - time[0]) / span if span > 0 else np.zeros(n)
     cycle_percent = check_frames("cycle_percent", cycle_percent, n, ())
     if not np.all(np.isfinite(cycle_percent)):
-        raise ValueError(f"cycle_percent: non-finite value at frame {int(np.flatnonzero(~np.isfinite(cycle_percent))[0])}")
+        bad = int(np.flatnonzero(~np.isfinite(cycle_percent))[0])
+        raise ValueError(f"cycle_percent: non-finite value at frame {bad}")
     for name, value in (("bodies", bodies), ("muscles", muscles)):
         if value is not None and value.n_frames != n:
             raise ValueError(f"{name}: {value.n_frames} frames, but time has {n}")
