@@ -82,10 +82,64 @@ def viewer_url(address: str) -> str:
     return f"rerun+{scheme}://{shown}:{port}/proxy"
 
 
-def check_viewer(address: str, timeout_s: float = 3.0) -> str:
-    """Raise ViewerError unless a gRPC (HTTP/2) server answers at ``address`` within ``timeout_s`` seconds.
+def _hpack_literal(name_index: int, value: str) -> bytes:
+    """HPACK "literal header field without indexing", indexed name (< 15), raw (non-Huffman) value < 127 bytes."""
+    raw = value.encode()
+    return bytes([name_index, len(raw)]) + raw
 
-    address: see :func:`viewer_url`; returns the rerun URL to stream to. Takes at most about 2 * timeout_s."""
+
+def _grpc_probe_request(authority: str) -> bytes:
+    """HTTP/2 client preface, SETTINGS, and a gRPC call (HEADERS + an empty message, END_STREAM) on stream 1."""
+    block = (b"\x83\x86"  # :method POST, :scheme http (HPACK static table 3 and 6)
+             + _hpack_literal(4, "/rerun.hipcontact.Probe/Probe") + _hpack_literal(1, authority)
+             + b"\x0f\x10" + bytes([16]) + b"application/grpc"  # content-type (static 31)
+             + b"\x00\x02te\x08trailers")
+    headers = len(block).to_bytes(3, "big") + b"\x01\x04" + (1).to_bytes(4, "big") + block  # END_HEADERS
+    data = (5).to_bytes(3, "big") + b"\x00\x01" + (1).to_bytes(4, "big") + b"\x00\x00\x00\x00\x00"  # END_STREAM
+    return _HTTP2_PREFACE + _HTTP2_EMPTY_SETTINGS + headers + data
+
+
+def _read_exact(sock: socket.socket, n: int) -> bytes:
+    out = b""
+    while len(out) < n:
+        part = sock.recv(n - len(out))
+        if not part:
+            raise ConnectionError("the connection was closed")
+        out += part
+    return out
+
+
+def _grpc_answer(sock: socket.socket) -> str | None:
+    """None if the server answers the probe like a gRPC server (response HEADERS with ``:status 200``), else what
+    it did instead. Reads HTTP/2 frames; acknowledges the server's SETTINGS."""
+    for _ in range(32):
+        header = _read_exact(sock, 9)
+        length, kind, flags = int.from_bytes(header[:3], "big"), header[3], header[4]
+        stream = int.from_bytes(header[5:9], "big") & 0x7FFFFFFF
+        if length > 1 << 20:
+            return "sent a frame too large for HTTP/2 (not an HTTP/2 server)"
+        payload = _read_exact(sock, length)
+        if kind == _HTTP2_SETTINGS and not flags & 0x1:
+            sock.sendall(b"\x00\x00\x00\x04\x01\x00\x00\x00\x00")  # SETTINGS ACK
+        elif kind == 0x7:
+            return "refused the gRPC call (GOAWAY)"
+        elif kind == 0x3 and stream == 1:
+            return "reset the gRPC call (RST_STREAM)"
+        elif kind == 0x1 and stream == 1:  # HEADERS: skip padding length / priority, then the first field
+            start = (1 if flags & 0x8 else 0) + (5 if flags & 0x20 else 0)
+            first = payload[start:start + 1]
+            return None if first == b"\x88" else "answered the gRPC call with an HTTP status other than 200"
+        elif kind > 0x9 and not (kind == _HTTP2_SETTINGS or kind in (0x0, 0x2, 0x6, 0x8)):
+            return f"sent an unknown HTTP/2 frame type {kind} (not an HTTP/2 server)"
+    return "never answered the gRPC call"
+
+
+def check_viewer(address: str, timeout_s: float = 3.0) -> str:
+    """Raise ViewerError unless a gRPC server (a rerun viewer or ``rerun --serve-grpc``) answers at ``address``.
+
+    A TCP connection, then an HTTP/2 gRPC call to a probe method: a gRPC server answers with status 200 (and
+    grpc-status UNIMPLEMENTED), anything else closes, resets, stays silent or answers otherwise. Each socket
+    operation waits at most ``timeout_s`` seconds. address: see :func:`viewer_url`; returns the rerun URL."""
     url = viewer_url(address)
     parsed = urllib.parse.urlsplit(url)
     host, port = parsed.hostname, parsed.port
@@ -101,21 +155,15 @@ def check_viewer(address: str, timeout_s: float = 3.0) -> str:
     with sock:
         try:
             sock.settimeout(timeout_s)
-            sock.sendall(_HTTP2_PREFACE + _HTTP2_EMPTY_SETTINGS)
-            header = b""
-            while len(header) < 9:
-                part = sock.recv(9 - len(header))
-                if not part:
-                    break
-                header += part
+            sock.sendall(_grpc_probe_request(parsed.netloc))
+            problem = _grpc_answer(sock)
+        except TimeoutError:
+            problem = f"no answer to a gRPC call within {timeout_s:g} s"
         except OSError as exc:
-            reason = "no answer" if isinstance(exc, TimeoutError) else (exc.strerror or str(exc))
-            raise ViewerError(f"--connect: something listens at {where}, but it is not a rerun viewer ({reason} "
-                              f"to a gRPC handshake within {timeout_s:g} s); {hint}") from None
-    if len(header) < 9 or header[3] != _HTTP2_SETTINGS:
-        answer = "closed the connection" if len(header) < 9 else f"answered {header[:9]!r}"
-        raise ViewerError(f"--connect: something listens at {where}, but it is not a rerun viewer (it {answer} "
-                          f"instead of a gRPC handshake); {hint}")
+            problem = exc.strerror or str(exc) or type(exc).__name__
+    if problem is not None:
+        raise ViewerError(f"--connect: something listens at {where}, but it is not a rerun viewer ({problem}); "
+                          f"{hint}")
     return url
 
 
