@@ -133,3 +133,70 @@ def test_pack_rgba_and_activation_colours():
     c = activation_colors(np.array([0.0, 0.5, 1.0]))
     red, blue = (c >> 24) & 0xFF, (c >> 8) & 0xFF
     assert np.all(np.diff(red.astype(int)) > 0) and np.all(np.diff(blue.astype(int)) < 0)
+
+
+def test_peak_index_leaves_out_excluded_and_nan_frames():
+    from msk.record.plots import peak_index
+
+    y = np.array([108.0, 50.0, np.nan, 90.1, 70.0])
+    assert peak_index(y) == 0
+    assert peak_index(y, np.array([True, False, False, False, False])) == 3  # sit-to-stand: frame 0 not solved
+    assert peak_index(y, np.array([True, False, False, True, False])) == 4
+    assert peak_index(y, np.ones(5, dtype=bool)) == -1
+    assert peak_index(np.full(3, np.nan)) == -1
+    with pytest.raises(ValueError, match="bool array of shape"):
+        peak_index(y, np.zeros(4, dtype=bool))
+
+
+def _capture_figures(monkeypatch):
+    from msk.record import plots
+
+    figures = []
+
+    def save(fig, path, dpi):  # draw instead of writing, and keep the figure
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        FigureCanvasAgg(fig).draw()
+        figures.append(fig)
+        return path
+
+    monkeypatch.setattr(plots, "_save", save)
+    return figures
+
+
+def _inside(inner, outer, tol=1.0) -> bool:
+    return (inner.x0 >= outer.x0 - tol and inner.y0 >= outer.y0 - tol and inner.x1 <= outer.x1 + tol
+            and inner.y1 <= outer.y1 + tol)
+
+
+def test_plots_mark_the_summary_peak_shade_excluded_frames_and_fit(tmp_path, monkeypatch):
+    figures = _capture_figures(monkeypatch)
+    c = np.linspace(0.0, 100.0, 51)
+    peak = 10 + 5 * np.sin(np.pi * c / 100)
+    peak[0] = 108.0  # a frame without equilibrium: not the peak
+    peak[31] = np.nan
+    excluded = np.zeros(51, dtype=bool)
+    excluded[[0, 30, 31, 32]] = True
+    plot_contact(tmp_path / "liner.png", c, peak, peak / 2, 20 + 0 * c, excluded=excluded)
+    force = np.stack([40 + 0 * c, -30 + 0 * c, -250 - 150 * np.sin(np.pi * c / 100)], axis=1)
+    force[0] = [0.0, 0.0, -900.0]
+    long_title = "Hip contact force, sit-to-stand from a measured trial with a rather long file name, r"
+    plot_hip_force(tmp_path / "hip.png", c, force, frame_label="Bergmann/OrthoLoad", title=long_title,
+                   excluded=excluded)
+    liner, hip = figures
+    texts = [t.get_text() for t in liner.axes[0].texts]
+    assert texts == [f"peak {15.0:.3g} MPa at 50.0 %"]
+    assert [t.get_text() for t in hip.axes[0].texts] == [f"peak {np.linalg.norm([40, 30, 400]):.3g} %BW at 50.0 %"]
+    spans = sorted((p.get_x(), p.get_x() + p.get_width()) for p in liner.axes[0].patches)
+    assert spans[0][0] <= 0.0 < spans[0][1] <= 1.0 + 1e-9  # frame 0 only
+    assert spans[1] == pytest.approx((59.0, 65.0))  # frames 30..32 (2 % apart), half-way to the neighbours
+    for fig in figures:
+        assert fig.axes[0].get_legend() is None and len(fig.legends) == 1  # below the axes, not over the curves
+        renderer = fig.canvas.get_renderer()
+        legend_box = fig.legends[0].get_window_extent(renderer)
+        assert not legend_box.overlaps(fig.axes[0].get_window_extent(renderer))
+        for artist in (fig.legends[0], fig.axes[0].title):
+            assert _inside(artist.get_window_extent(renderer), fig.bbox), artist
+        assert "excluded frames (no equilibrium)" in [t.get_text() for t in fig.legends[0].get_texts()]
+    labels = [t.get_text() for t in hip.legends[0].get_texts()]
+    assert labels[:3] == ["Fx lateral", "Fy anterior", "Fz superior"]
