@@ -11,7 +11,9 @@ until two consecutive screenshots are identical (all chunks fetched and drawn); 
 cup with only ``/world/contact/**`` shown (the femoral head mesh hides the liner) and pastes that view as a captioned
 inset (``--no-inset``: none); writes the PNG (resized to ``--width``, palette-compressed below ``--max-kb``), prints
 the viewer's warnings and the views' reports, and stops the processes it started (by process group).
-``--strict`` fails when the viewer reported a component it could not visualise.
+``--strict`` fails when the viewer reported a component it could not visualise, when a view of the blueprint
+points at entities the replay does not contain, or when a 3-D view that has entities to show renders (almost)
+nothing (fewer than 1 % of its pixels differ from its background).
 
 Needs: rerun-sdk (its ``rerun`` CLI, with the viewer), Pillow, and Mesa's software Vulkan (Debian/Ubuntu:
 ``apt-get install mesa-vulkan-drivers``; with ``--display xvfb`` also ``xvfb``). ``--renderer gl`` is for real GPUs:
@@ -36,9 +38,13 @@ from pathlib import Path
 import numpy as np
 import pyarrow as pa
 
-__all__ = ["ScreenshotError", "ReplayFrame", "replay_frame", "render_screenshot", "main"]
+__all__ = ["ScreenshotError", "ReplayFrame", "replay_frame", "render_screenshot", "content_fraction", "main"]
 
 HIP_FORCE_MAGNITUDE = "/plots/hip_force_bw/magnitude"
+WORLD = "/world"
+CYCLE_TIMELINE, CYCLE_SCALE = "cycle_pct_x100", 100  # msk.record.entities.TIMELINE_CYCLE, CYCLE_TIMELINE_SCALE
+#: a 3-D view is "empty" when fewer of its pixels than this differ from its background (title bar excluded)
+MIN_CONTENT_FRACTION = 0.01
 CONTACT = "/world/contact"
 PELVIS = "/world/bodies/pelvis"
 FEMURS = {"r": "/world/bodies/femur_r", "l": "/world/bodies/femur_l"}
@@ -60,7 +66,9 @@ class ReplayFrame:
     """
 
     frame: int
-    cycle_pct_ns: int | None
+    cycle_timeline: str | None
+    cycle_value: int | None
+    cycle_pct: float | None
     time_ns: int | None
     hip_force_bw: float | None
     hip_center: np.ndarray | None
@@ -133,8 +141,13 @@ def replay_frame(path: str | os.PathLike[str], frame: int | None = None) -> Repl
         side = min(FEMURS, key=lambda s: np.inf if FEMURS[s] not in data else float(np.linalg.norm(
             np.array(data[FEMURS[s]]["Transform3D:translation"][i][0]) - center)))
         lateral = right if side == "r" else -right
-    return ReplayFrame(frames[i], ref["cycle_pct"][i] if "cycle_pct" in ref else None,
-                       ref["time"][i] if "time" in ref else None, force, center, anterior, lateral, rotation)
+    cycle = (None, None, None)
+    if CYCLE_TIMELINE in ref:  # sequence, hundredths of a percent
+        cycle = (CYCLE_TIMELINE, int(ref[CYCLE_TIMELINE][i]), ref[CYCLE_TIMELINE][i] / CYCLE_SCALE)
+    elif "cycle_pct" in ref:  # replays before 2026-12: a duration timeline, one second per percent
+        cycle = ("cycle_pct", int(ref["cycle_pct"][i]), ref["cycle_pct"][i] / 1e9)
+    return ReplayFrame(frames[i], *cycle, ref["time"][i] if "time" in ref else None, force, center, anterior,
+                       lateral, rotation)
 
 
 def _find_rerun() -> str:
@@ -241,7 +254,10 @@ def _stage(client, rrd: Path, at: ReplayFrame, panels: bool, eye_distance_m: flo
         for key in ("/blueprint_panel", "/selection_panel", "/top_panel"):
             blueprint[key] = {"PanelBlueprint": {"state": "Hidden"}}
         blueprint.setdefault("/time_panel", {}).setdefault("TimePanelBlueprint", {})["state"] = "Collapsed"
-    view_id = next((v.view_id for v in state.views if v.view_class == "3D"), None)
+    # the whole-body view (origin /world), not the first 3-D view found: re-aiming the bearing view (origin
+    # /world/contact) at the hip's world position left it, and the liner inset made from it, empty
+    views_3d = [v for v in state.views if v.view_class == "3D"]
+    view_id = next((v.view_id for v in views_3d if v.origin == WORLD), views_3d[0].view_id if views_3d else None)
     if at.hip_center is not None and view_id is not None:
         up = np.array([0.0, 0.0, 1.0])
         direction = 1.0 * at.anterior + 0.9 * at.lateral + 0.35 * up  # from the front, the studied side, above
@@ -253,8 +269,10 @@ def _stage(client, rrd: Path, at: ReplayFrame, panels: bool, eye_distance_m: flo
         blueprint[f"/view/{view_id}/EyeControls3D"] = _eye(eye, target, up)
     blueprint.setdefault("/time_panel", {}).setdefault("TimePanelBlueprint", {})["play_state"] = "Paused"
     client.set_blueprint(blueprint, of="recording")
-    if at.cycle_pct_ns is not None:
-        client.set_time("cycle_pct", duration=np.timedelta64(at.cycle_pct_ns, "ns"), play_state="paused")
+    if at.cycle_timeline == CYCLE_TIMELINE:
+        client.set_time(CYCLE_TIMELINE, sequence=at.cycle_value, play_state="paused")
+    elif at.cycle_timeline is not None:
+        client.set_time(at.cycle_timeline, duration=np.timedelta64(at.cycle_value, "ns"), play_state="paused")
     else:
         client.set_time("frame", sequence=at.frame, play_state="paused")
     return blueprint, view_id
@@ -271,6 +289,44 @@ def _liner_inset(client, blueprint: dict, view_id: str, at: ReplayFrame, timeout
                                                        rotation @ np.array([0.0, 0.0, 1.0]))
     client.set_blueprint(blueprint, of="recording")
     return _settled_screenshot(client, timeout, view_id=view_id)
+
+
+def _entity_paths(path: Path) -> set[str]:
+    """Every entity path (leading '/') that holds data in the replay's recording."""
+    import rerun as rr
+
+    reader = rr.chunk.RrdReader(str(path))
+    stores = reader.recordings()
+    return {"/" + c.entity_path.lstrip("/") for c in reader.stream(store=stores[0])} if stores else set()
+
+
+def content_fraction(png: bytes, title_rows: float = 0.12) -> float:
+    """Fraction of a view screenshot's pixels (below its title bar) that differ from the background, taken per
+    row as the row's median colour (3-D backgrounds are vertical gradients)."""
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
+    rgb = rgb[int(title_rows * rgb.shape[0]):]
+    if rgb.size == 0:
+        return 0.0
+    background = np.median(rgb, axis=1, keepdims=True)
+    return float(np.mean(np.abs(rgb - background).max(axis=2) > 24))
+
+
+def _empty_views(client, views, entities: set[str], skip: str | None) -> list[str]:
+    """Problems: views whose origin holds no entity of the replay; 3-D views with entities that draw nothing."""
+    problems = []
+    for view in views:
+        origin = "/" + view.origin.strip("/")
+        inside = [e for e in entities if e == origin or e.startswith(origin.rstrip("/") + "/")]
+        if not inside:
+            problems.append(f"view '{view.name}': its origin {view.origin} holds no entity of the replay")
+        elif view.view_class == "3D" and view.visible and view.view_id != skip:
+            fraction = content_fraction(_settled_screenshot(client, 30.0, min_wait=0.0, view_id=view.view_id))
+            if fraction < MIN_CONTENT_FRACTION:
+                problems.append(f"view '{view.name}': nothing drawn ({100 * fraction:.2f} % of its pixels differ "
+                                f"from the background) although {len(inside)} entities lie under {view.origin}")
+    return problems
 
 
 def _settled_screenshot(client, timeout: float, min_wait: float = 2.0, view_id: str | None = None) -> bytes:
@@ -372,8 +428,13 @@ def render_screenshot(rrd: str | os.PathLike[str], out: str | os.PathLike[str], 
                 inset = _liner_inset(client, blueprint, view_id, at, timeout)
             problems = [f"{e.level} {e.message}" for e in client.get_logs()
                         if e.level in ("WARN", "ERROR") and not any(b in e.message for b in _BENIGN_LOG)]
-            problems += [f"view '{v.name}': {r.severity} {r.summary}" for v in client.get_state().views
-                         for r in v.reports]
+            views = client.get_state().views
+            problems += [f"view '{v.name}': {r.severity} {r.summary}" for v in views for r in v.reports]
+            if strict:
+                problems += _empty_views(client, views, _entity_paths(rrd), skip=view_id if inset else None)
+                if inset is not None and content_fraction(inset) < MIN_CONTENT_FRACTION:
+                    problems.append(f"liner inset: nothing drawn ({100 * content_fraction(inset):.2f} % of its "
+                                    "pixels differ from the background)")
         finally:
             _stop(viewer)
             _stop(xvfb)
@@ -414,7 +475,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 1
     force = "" if at.hip_force_bw is None else f", hip force {at.hip_force_bw:.0f} %BW"
-    cycle = "" if at.cycle_pct_ns is None else f", {at.cycle_pct_ns / 1e9:.1f} % of the cycle"
+    cycle = "" if at.cycle_pct is None else f", {at.cycle_pct:.1f} % of the cycle"
     size_kb = Path(args.out).stat().st_size / 1024
     print(f"wrote {args.out} ({size_kb:.0f} KB): frame {at.frame}{cycle}{force}; {time.perf_counter() - t0:.1f} s")
     return 0

@@ -24,12 +24,18 @@ __all__ = ["replay_blueprint", "write_blueprint", "DEFAULT_BLUEPRINT_PATH", "mai
 DEFAULT_BLUEPRINT_PATH = Path(__file__).resolve().parents[2] / "assets" / "replay_blueprint.rbl"
 
 
-def replay_blueprint() -> rrb.Blueprint:
-    """The blueprint sent with every replay (entity paths as documented in :mod:`msk.record.rerun_log`)."""
-    plots = rrb.Tabs(
-        rrb.TimeSeriesView(name="Hip force (%BW)", origin=f"/{ENTITY_PLOTS}/hip_force_bw"),
+def replay_blueprint(*, contact: bool = True) -> rrb.Blueprint:
+    """The blueprint sent with every replay (entity paths as documented in :mod:`msk.record.rerun_log`).
+
+    contact: include the "Bearing pressure" view of ``/world/contact`` and the pressure and contact-area plots
+    (False for a replay without a contact surface, so that no view is left empty)."""
+    contact_plots = [
         rrb.TimeSeriesView(name="Pressure (MPa)", origin=f"/{ENTITY_PLOTS}/pressure_mpa"),
         rrb.TimeSeriesView(name="Contact area (%)", origin=f"/{ENTITY_PLOTS}/contact_area_pct"),
+    ]
+    plots = rrb.Tabs(
+        rrb.TimeSeriesView(name="Hip force (%BW)", origin=f"/{ENTITY_PLOTS}/hip_force_bw"),
+        *(contact_plots if contact else []),
         rrb.TimeSeriesView(
             name="Reserves and residual",
             origin=f"/{ENTITY_PLOTS}",
@@ -38,19 +44,22 @@ def replay_blueprint() -> rrb.Blueprint:
         rrb.TimeSeriesView(name="All series", origin=f"/{ENTITY_PLOTS}"),
         active_tab=0,
     )
+    scene = rrb.Spatial3DView(name="Hip replay", origin=f"/{ENTITY_WORLD}")
+    if contact:
+        scene = rrb.Vertical(
+            scene,
+            # the bearing sits inside the femoral-head mesh in the whole-body view: show it on its own too
+            rrb.Spatial3DView(
+                name="Bearing pressure", origin=f"/{ENTITY_CONTACT}", line_grid=False,
+                # bearing frame: origin at the sphere centre, +z toward the dome; look into the cup's opening
+                eye_controls=rrb.EyeControls3D(position=(0.0, -0.045, -0.035), look_target=(0.0, 0.0, 0.004),
+                                               eye_up=(1.0, 0.0, 0.0)),
+            ),
+            row_shares=[3, 2],
+        )
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Vertical(
-                rrb.Spatial3DView(name="Hip replay", origin=f"/{ENTITY_WORLD}"),
-                # the bearing sits inside the femoral-head mesh in the whole-body view: show it on its own too
-                rrb.Spatial3DView(
-                    name="Bearing pressure", origin=f"/{ENTITY_CONTACT}", line_grid=False,
-                    # bearing frame: origin at the sphere centre, +z toward the dome; look into the cup's opening
-                    eye_controls=rrb.EyeControls3D(position=(0.0, -0.045, -0.035), look_target=(0.0, 0.0, 0.004),
-                                                   eye_up=(1.0, 0.0, 0.0)),
-                ),
-                row_shares=[3, 2],
-            ),
+            scene,
             rrb.Vertical(plots, rrb.TextDocumentView(name="Summary", origin=f"/{ENTITY_SUMMARY}"), row_shares=[3, 1]),
             column_shares=[3, 2],
         ),

@@ -125,7 +125,8 @@ def record_replay(
     pressure_coloring: "face" (exact per-face colours, unshared vertices) or "vertex" (area-weighted, smaller).
     scalars: ``key -> (n,) or (n, k)`` series, logged under ``/plots/<key>``; scalar_names: series names for
         multi-column keys. summary_markdown: shown in the summary panel (the pressure legend is appended).
-    blueprint: a ``rerun.blueprint.Blueprint`` to send (default :func:`msk.record.blueprint.replay_blueprint`).
+    blueprint: a ``rerun.blueprint.Blueprint`` to send (default :func:`msk.record.blueprint.replay_blueprint`,
+        without the bearing view when there is no contact surface).
     spawn: also start a viewer and stream to it; connect: also stream to a running viewer at ``HOST:PORT`` or a
         rerun URL (``rerun+http://127.0.0.1:9876/proxy``).
     """
@@ -175,7 +176,7 @@ def record_replay(
     if blueprint is None:
         from .blueprint import replay_blueprint
 
-        blueprint = replay_blueprint()
+        blueprint = replay_blueprint(contact=contact is not None)
 
     def log_all(rec: rr.RecordingStream, check=lambda: None) -> None:
         """Log everything; ``check()`` runs between parts (raises to stop early, e.g. on a failed file write)."""

@@ -231,3 +231,27 @@ def test_arrow_layouts_match_rerun_components():
 
     assert _vec3_array(np.zeros((1, 3))).type == rr.components.Vector3DBatch([[0, 0, 0]]).as_arrow_array().type
     assert _LINE_STRIP3 == rr.components.LineStrip3DBatch([[[0, 0, 0], [1, 1, 1]]]).as_arrow_array().type
+
+
+def test_blueprint_views_point_at_logged_entities(replay, synthetic, tmp_path):
+    """Every view's origin holds data of the replay; without a contact surface the contact views are left out."""
+    from msk.record.blueprint import replay_blueprint
+
+    def origins(rrd):
+        views = _views(read_replay(rrd, blueprint=True))
+        return views, {e for e in read_replay(rrd)}
+
+    for contact in (True, False):  # the standard scalars of a run with and without a contact surface
+        kw = dict(synthetic, scalars={"reserves/hip_flexion_r": np.zeros(N), "residual/pelvis_force_n": np.ones(N)})
+        if contact:
+            kw["scalars"].update({"pressure_mpa/peak": np.ones(N), "contact_area_pct": np.ones(N)})
+        else:
+            kw = {k: v for k, v in kw.items() if k not in ("contact_mesh", "face_pressure_pa", "pressure_scale")}
+        path = record_replay(tmp_path / f"contact_{contact}.rrd", **kw)
+        views, entities = origins(path)
+        assert ("Bearing pressure" in views) == contact and ("Pressure (MPa)" in views) == contact
+        for name, (_, origin) in views.items():
+            assert any(e == origin or e.startswith(origin + "/") for e in entities), (name, origin)
+    assert len(_views(read_replay(replay[1], blueprint=True))) == len(_views(
+        read_replay(write_blueprint(tmp_path / "bp.rbl"), blueprint=True)))
+    assert isinstance(replay_blueprint(contact=False), rr.blueprint.Blueprint)
