@@ -4,12 +4,22 @@
 a 22 752-face hemispherical liner with a moving cosine-cap pressure field; the standard scalar series.
 Prints the time of scene extraction (MuJoCo), of ``record_replay`` and the .rrd size, for both colourings.
 
+``--memory``: peak memory (``ru_maxrss``) of one face-coloured replay of ``--frames`` frames (e.g. 2000), each in a
+fresh child process, for the record code of ``--before`` (a checkout, default /work/main) and of this checkout,
+side by side: the resident peak before ``record_replay`` (inputs built) and after it.
+
     python scripts/bench_replay.py [--frames 201] [--repeat 3] [--out /tmp/bench_replay]
+    python scripts/bench_replay.py --memory --frames 2000 [--before /work/main]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
 import tempfile
 import time
 import warnings
@@ -50,14 +60,89 @@ def gait_like_qpos(model: mujoco.MjModel, n: int) -> np.ndarray:
 
 
 def synthetic_pressure_pa(vertices, faces, n: int, peak_pa: float = 12e6) -> np.ndarray:
+    """(n, f) cosine-cap pressure moving with the load; built in blocks of frames (no (f, n) temporaries)."""
     centre = vertices[faces].mean(axis=1)
     u = centre / np.linalg.norm(centre, axis=1, keepdims=True)
     s = np.linspace(0.0, 1.0, n)
     load = np.stack([0.35 * np.sin(2 * np.pi * s), 0.25 * np.cos(2 * np.pi * s), -np.ones(n)], axis=-1)
     load /= np.linalg.norm(load, axis=1, keepdims=True)
-    cos_g = u @ load.T  # (f, n)
     amp = 0.3 + 0.7 * np.abs(np.sin(2 * np.pi * s))
-    return (np.clip(cos_g - 0.35, 0.0, None) / 0.65).T * peak_pa * amp[:, None]
+    out = np.empty((n, len(faces)))
+    for lo in range(0, n, 64):
+        cos_g = load[lo:lo + 64] @ u.T  # (k, f)
+        out[lo:lo + 64] = np.clip(cos_g - 0.35, 0.0, None) / 0.65 * peak_pa * amp[lo:lo + 64, None]
+    return out
+
+
+def _max_rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # Linux: kilobytes
+
+
+def _rss_now_mb() -> float:
+    """Current resident size (Linux /proc; NaN elsewhere)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmRSS:"):
+                return float(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return float("nan")
+
+
+def _memory_child(n: int, out: Path) -> int:
+    """One replay in this process; prints JSON with the resident size before and the peak after ``record_replay``."""
+    kwargs = _inputs(n)
+    before = _max_rss_mb()
+    held = _rss_now_mb()
+    t0 = time.perf_counter()
+    record_replay(out, pressure_coloring="face", **kwargs)
+    seconds = time.perf_counter() - t0
+    print(json.dumps({"before_mb": before, "held_mb": held, "after_mb": _max_rss_mb(), "seconds": seconds,
+                      "size_mb": out.stat().st_size / 1e6}))
+    return 0
+
+
+def _memory(args) -> int:
+    out_dir = args.out or Path(tempfile.mkdtemp(prefix="bench_replay_"))
+    here = Path(__file__).resolve().parents[1]
+    rows = {}
+    for label, root in (("before", args.before), ("after", here)):
+        env = dict(os.environ, PYTHONPATH=f"{root}{os.pathsep}{here}")  # the record code of ``root``
+        cmd = [sys.executable, str(Path(__file__).resolve()), "--memory-child", "--frames", str(args.frames),
+               "--out", str(out_dir / f"memory_{label}.rrd")]
+        done = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=out_dir)
+        if done.returncode != 0:
+            print(f"{label} ({root}) failed:\n{done.stderr[-2000:]}", file=sys.stderr)
+            return 1
+        rows[label] = json.loads(done.stdout.strip().splitlines()[-1]) | {"root": str(root)}
+    print(f"{args.frames} frames, liner 22 752 faces, face colouring; memory in MB: ru_maxrss (peak) before and "
+          "after record_replay, and the resident size held when it starts (the inputs)")
+    print(f"{'':8} {'peak before':>12} {'held at call':>13} {'peak after':>11} {'replay peak - held':>19} "
+          f"{'seconds':>8} {'.rrd MB':>8}  code")
+    for label, r in rows.items():
+        print(f"{label:8} {r['before_mb']:12.0f} {r['held_mb']:13.0f} {r['after_mb']:11.0f} "
+              f"{r['after_mb'] - r['held_mb']:19.0f} {r['seconds']:8.1f} {r['size_mb']:8.1f}  {r['root']}")
+    return 0
+
+
+def _inputs(n: int) -> dict:
+    """The benchmark's record_replay arguments for n frames (MuJoCo scene, liner, scalars)."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")
+        model = load_myoleg_spec().compile()
+    bodies, muscles = extract_scene(model, gait_like_qpos(model, n), np.random.default_rng(0).random((n, model.nu)))
+    vertices, faces = hemisphere()
+    pressure = synthetic_pressure_pa(vertices, faces, n)
+    cycle = np.linspace(0.0, 100.0, n)
+    wave = np.sin(2 * np.pi * cycle / 100)
+    hip_bw = np.stack([40 * np.sin(np.pi * cycle / 100), np.full(n, -30.0), -250 - 100 * wave], axis=1)
+    head = bodies.world_position[:, bodies.names.index("femur_r")]
+    scalars = {"pressure_mpa/peak": pressure.max(axis=1) / 1e6, "pressure_mpa/mean": pressure.mean(axis=1) / 1e6,
+               "contact_area_pct": (pressure > 0).mean(axis=1) * 100, "residual/force_rel": np.full(n, 1e-9)}
+    scalars.update({f"reserves/coord{i}": np.zeros(n) for i in range(20)})
+    return dict(time=np.linspace(0.0, 1.1, n), cycle_percent=cycle, bodies=bodies, muscles=muscles,
+                hip_force_bw=hip_bw, hip_force_origin=head, contact_mesh=(vertices, faces), face_pressure_pa=pressure,
+                scalars=scalars, summary_markdown="# Benchmark replay")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -65,7 +150,15 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--frames", type=int, default=201)
     parser.add_argument("--repeat", type=int, default=3, help="timed calls after the first one")
     parser.add_argument("--out", type=Path, default=None, help="folder for the .rrd files (default: a temp dir)")
+    parser.add_argument("--memory", action="store_true", help="peak memory, before/after, in child processes")
+    parser.add_argument("--before", type=Path, default=Path("/work/main"), help="checkout whose record code is "
+                        "'before' in --memory (default /work/main)")
+    parser.add_argument("--memory-child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
+    if args.memory_child:
+        return _memory_child(args.frames, args.out)
+    if args.memory:
+        return _memory(args)
     n = args.frames
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", message="Attaching a spec with an empty prefix")

@@ -22,7 +22,13 @@ Entity paths (all static geometry logged once; per frame only transforms, colour
 Timelines: ``frame`` (sequence 0..n-1), ``time`` (duration, seconds) and ``cycle_pct_x100`` (sequence: the
 percent of the cycle times 100, rounded, so 5050 reads as 50.50 %; rerun 0.41 has no fractional numeric timeline,
 and a duration timeline would show "+50.5s").
-Scalars are sent in bulk with ``send_columns``; nothing is logged frame by frame in Python.
+Per-frame data are sent in bulk with ``send_columns``; the contact surface's vertex colours in chunks of frames
+(``rerun_parts.CONTACT_CHUNK_BYTES``), so memory stays flat in the number of frames.
+
+Failure modes (see :mod:`msk.record.sinks`): the ``.rrd`` goes through a named pipe, so a failed write (disk full,
+file-size limit) raises :class:`ReplayWriteError` at once and leaves no partial file; ``connect`` and ``spawn`` are
+checked before anything is written (:func:`check_viewer`, :func:`check_spawn`, both raising :class:`ViewerError`);
+every flush is bounded.
 
 Standard ``scalars`` keys the shipped blueprint (assets/replay_blueprint.rbl) arranges: ``hip_force_bw/<frame>``
 (e.g. ``hip_force_bw/bergmann``, shown with the world components), ``pressure_mpa/peak``, ``pressure_mpa/mean``,
