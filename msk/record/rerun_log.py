@@ -219,11 +219,18 @@ def record_replay(
         with atomic_path(path) as tmp, PipedFile(tmp, shown=path) as pipe:
             rec = rr.RecordingStream(application_id, recording_id=rid)
             rec.set_sinks(rr.FileSink(pipe.path))
+            def file_error(exc):
+                return ReplayWriteError(f"writing the replay {path} did not finish within {FILE_FLUSH_TIMEOUT_S:g} s "
+                                        f"({exc})")
+
+            def drained() -> None:  # between parts: the queue of encoded chunks stays short; stop on a failed write
+                _flush(rec, FILE_FLUSH_TIMEOUT_S, file_error, disconnect=False)
+                pipe.check()
+
             try:
-                log_all(rec, pipe.check)
+                log_all(rec, drained)
             finally:
-                _flush(rec, FILE_FLUSH_TIMEOUT_S, lambda exc: ReplayWriteError(
-                    f"writing the replay {path} did not finish within {FILE_FLUSH_TIMEOUT_S:g} s ({exc})"))
+                _flush(rec, FILE_FLUSH_TIMEOUT_S, file_error)
     if spawn or viewer_urls:  # a second pass, so a viewer that cannot be reached never costs the saved file
         rec = rr.RecordingStream(application_id, recording_id=rid)
         saved = f"the replay was saved to {path}" if path is not None else "nothing was saved"
@@ -233,21 +240,32 @@ def record_replay(
                          recording=rec)  # rr.spawn() without recording= ignores this (non-global) stream
             except (RuntimeError, OSError) as exc:
                 raise ViewerError(f"--spawn: the rerun viewer did not start ({exc}); {saved}") from exc
-            viewer_urls.insert(0, check_viewer(f"127.0.0.1:{DEFAULT_VIEWER_PORT}", timeout_s=10.0))
+            try:
+                viewer_urls.insert(0, check_viewer(f"127.0.0.1:{DEFAULT_VIEWER_PORT}", timeout_s=10.0))
+            except ViewerError:
+                raise ViewerError(f"--spawn: the rerun viewer was started but does not answer on port "
+                                  f"{DEFAULT_VIEWER_PORT} (its window may have failed to open: check DISPLAY / "
+                                  f"WAYLAND_DISPLAY); {saved}; open the replay with `rerun replay.rrd` where there is "
+                                  "a screen") from None
         rec.set_sinks(*[rr.GrpcSink(url) for url in dict.fromkeys(viewer_urls)])
+
+        def viewer_error(exc):
+            return ViewerError(f"streaming to the rerun viewer did not finish within {VIEWER_FLUSH_TIMEOUT_S:g} s "
+                               f"({exc}); {saved}")
+
         try:
-            log_all(rec)
+            log_all(rec, lambda: _flush(rec, VIEWER_FLUSH_TIMEOUT_S, viewer_error, disconnect=False))
         finally:
-            _flush(rec, VIEWER_FLUSH_TIMEOUT_S, lambda exc: ViewerError(
-                f"streaming to the rerun viewer did not finish within {VIEWER_FLUSH_TIMEOUT_S:g} s ({exc}); {saved}"))
+            _flush(rec, VIEWER_FLUSH_TIMEOUT_S, viewer_error)
     return None if path is None else Path(path)
 
 
-def _flush(rec: rr.RecordingStream, timeout_s: float, error) -> None:
-    """Bounded flush, then close the sinks. After a timed-out flush rerun's disconnect can wait forever, so the
-    stream is then left open and ``error(exc)`` (a ReplayError) is raised instead."""
+def _flush(rec: rr.RecordingStream, timeout_s: float, error, *, disconnect: bool = True) -> None:
+    """Bounded flush, then (``disconnect``) close the sinks. After a timed-out flush rerun's disconnect can wait
+    forever, so the stream is then left open and ``error(exc)`` (a ReplayError) is raised instead."""
     try:
         rec.flush(timeout_sec=timeout_s)
     except RuntimeError as exc:
         raise error(exc) from exc
-    rec.disconnect()
+    if disconnect:
+        rec.disconnect()
