@@ -302,7 +302,8 @@ def _entity_paths(path: Path) -> set[str]:
 
 def content_fraction(png: bytes, title_rows: float = 0.12) -> float:
     """Fraction of a view screenshot's pixels (below its title bar) that differ from the background, taken per
-    row as the row's median colour (3-D backgrounds are vertical gradients)."""
+    row as the row's median colour (3-D backgrounds are vertical gradients; exact while drawn content covers less
+    than half of a row, an overestimate beyond, which is all the emptiness test needs)."""
     from PIL import Image
 
     rgb = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int16)
