@@ -9,10 +9,16 @@ from .blueprint import replay_blueprint, write_blueprint
 from .colormap import PressureScale, nice_ceiling
 from .rerun_log import record_replay
 from .scene import BodyPoses, MusclePaths, SceneMesh
+from .sinks import ReplayError, ReplayWriteError, ViewerError, check_spawn, check_viewer
 from .tables import read_csv, read_sto, write_csv, write_sto, write_summary_json
 
 __all__ = [
     "record_replay",
+    "check_viewer",
+    "check_spawn",
+    "ReplayError",
+    "ReplayWriteError",
+    "ViewerError",
     "replay_blueprint",
     "write_blueprint",
     "PressureScale",

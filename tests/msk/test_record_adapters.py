@@ -80,7 +80,7 @@ def test_public_surface_and_import_direction():
 
     for mod in ("msk.record", "msk.record.rerun_log", "msk.record.blueprint", "msk.record.plots", "msk.record.tables",
                 "msk.record.scene", "msk.record.colormap", "msk.record.adapters", "msk.record.mujoco_scene",
-                "msk.record.readback", "msk.record.entities", "msk.record.rerun_parts"):
+                "msk.record.readback", "msk.record.entities", "msk.record.rerun_parts", "msk.record.sinks"):
         m = importlib.import_module(mod)
         assert m.__all__ and all(getattr(m, name) is not None for name in m.__all__), mod
     code = ("import sys, msk; before = set(sys.modules); import msk.record; new = set(sys.modules) - before; "
