@@ -150,7 +150,7 @@ def check_viewer(address: str, timeout_s: float = 3.0) -> str:
         sock = socket.create_connection((host, port), timeout=timeout_s)
     except OSError as exc:
         reason = "timed out" if isinstance(exc, TimeoutError) else (exc.strerror or str(exc))
-        raise ViewerError(f"--connect: no rerun viewer reachable at {where} ({reason} after at most "
+        raise ViewerError(f"--connect: no rerun viewer is listening at {where} ({reason} after at most "
                           f"{timeout_s:g} s); {hint}") from None
     with sock:
         try:

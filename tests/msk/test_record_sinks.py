@@ -93,7 +93,7 @@ def test_unreachable_address_fails_fast():
     t0 = time.monotonic()
     with pytest.raises(ViewerError, match=r"--connect: .*10\.255\.255\.1:9") as info:
         check_viewer("10.255.255.1:9", timeout_s=2.0)
-    assert "is not a rerun viewer" in str(info.value) or "no rerun viewer reachable" in str(info.value)
+    assert "is not a rerun viewer" in str(info.value) or "no rerun viewer is listening" in str(info.value)
     assert time.monotonic() - t0 < 7.0
 
 
@@ -246,3 +246,13 @@ def test_contact_colours_in_chunks_equal_one_chunk(tmp_path, monkeypatch):
     for coloring in ("face", "vertex"):
         assert colours["one", coloring] == colours["many", coloring]
         assert len(set(map(tuple, colours["one", coloring]))) == n  # random pressures: every frame differs
+
+
+def test_closed_port_is_refused_at_once():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]  # closed again when the block ends: nothing listens there
+    t0 = time.monotonic()
+    with pytest.raises(ViewerError, match=f"no rerun viewer is listening at 127.0.0.1:{port}"):
+        check_viewer(f"127.0.0.1:{port}", timeout_s=2.0)
+    assert time.monotonic() - t0 < 2.0
