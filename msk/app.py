@@ -20,6 +20,7 @@ from .errors import MotionFormatError, MskError
 from .options import HipstressOptions, LinerRunOptions, SimulateOptions
 from .report import (
     cycle_percent,
+    excluded_frames,
     hip_table,
     msk_summary,
     print_cartilage,
@@ -185,6 +186,10 @@ def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout, started:
         from .record.rerun_log import check_viewer
 
         check_viewer(opts.replay.connect)
+    if opts.replay.spawn:  # no viewer executable or no display: refuse now
+        from .record.rerun_log import check_spawn
+
+        check_spawn()
     with staged_result_set(opts.out, overwrite=opts.overwrite) as out:
         summary, viewer_error = _simulate_into(opts, out, t_start)
     print_msk(stream, summary)
@@ -202,6 +207,7 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
     from .io.convert import write_opensim_motion
     from .pipeline import simulate
     from .record.plots import plot_hip_force
+    from .record.sinks import ReplayWriteError
     from .record.tables import write_csv, write_sto, write_summary_json
 
     clock = time_module.perf_counter
@@ -256,6 +262,8 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
             write_replay(rrd, model, result, None if stage is None else stage.series,
                          None if stage is None else stage.surface, summary, spawn=opts.replay.spawn,
                          connect=opts.replay.connect)
+        except ReplayWriteError:  # the replay file could not be written: the result set is not complete
+            raise
         except MskError as exc:  # the viewer could not be reached: keep the files, report it, fail at the end
             viewer_error = exc
             summary["viewer_error"] = str(exc)
@@ -290,7 +298,8 @@ def _contact(opts: SimulateOptions, model, result, out: Path):
     write_sto(out / f"{cart.stem}.sto", time, cart.names, cart.values, name=cart.stem)
     plot_contact(out / f"{cart.stem}.png", cycle_percent(time), series.peak_pressure * 1e-6,
                  series.mean_pressure * 1e-6, series.contact_area / stage.bearing_area * 100.0,
-                 title="Cartilage contact (natural hip)", area_label="contact area [% of acetabular cartilage]")
+                 title="Cartilage contact (natural hip)", area_label="contact area [% of acetabular cartilage]",
+                 excluded=excluded_frames(series))
     write_csv(out / f"{hipstress.stem}.csv", time, hipstress.names, hipstress.values)
     return stage
 

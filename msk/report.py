@@ -11,7 +11,7 @@ from typing import TextIO
 
 import numpy as np
 
-__all__ = ["cycle_percent", "write_contact_outputs", "hip_table", "stance_summary",
+__all__ = ["cycle_percent", "write_contact_outputs", "excluded_frames", "hip_table", "stance_summary",
            "msk_summary", "print_rows", "print_msk", "print_liner", "print_cartilage"]
 
 
@@ -29,8 +29,17 @@ def write_contact_outputs(out: Path, stem: str, time: np.ndarray, series, *, tit
     paths = [write_csv(out / f"{stem}.csv", time, names, values),
              write_sto(out / f"{stem}.sto", time, names, values, name=stem)]
     paths.append(plot_contact(out / f"{stem}.png", cycle_percent(time), series.peak_pressure * 1e-6,
-                              series.mean_pressure * 1e-6, series.contact_fraction * 100.0, title=title))
+                              series.mean_pressure * 1e-6, series.contact_fraction * 100.0, title=title,
+                              excluded=excluded_frames(series)))
     return paths
+
+
+def excluded_frames(series) -> np.ndarray:
+    """(n,) True where a contact frame has no equilibrium to report: the frames the summary's peaks leave out
+    (:func:`msk.contact_stage.peak_frame` takes its peak over the others)."""
+    from contact import SolveStatus
+
+    return np.asarray(series.status) != SolveStatus.CONVERGED
 
 
 def print_rows(stream: TextIO, title: str, rows: list[tuple[str, str]]) -> None:
@@ -170,6 +179,9 @@ def print_cartilage(stream: TextIO, s: dict) -> None:
                                     f"{s['cartilage_peak_time_s']:.3f} s"),
         ("mean pressure at peak", f"{s['cartilage_mean_pressure_mpa_at_peak']:.2f} MPa"),
         ("contact area ratio at peak", f"{s['cartilage_contact_area_ratio_pct_at_peak']:.1f} %"),
-        ("analytic (Iglic) peak", f"{s['hipstress_peak_pressure_mpa']:.2f} MPa"),
+        ("frames without equilibrium", f"{s['cartilage_failed_frames']} (excluded)"
+         if s["cartilage_failed_frames"] else "none"),
+        ("analytic (Iglic) peak", f"{s['hipstress_peak_pressure_mpa']:.2f} MPa"
+         if s["hipstress_peak_pressure_mpa"] is not None else "no valid frame"),
         ("time per frame", f"{s['cartilage_seconds_per_frame'] * 1e3:.2f} ms"),
     ])

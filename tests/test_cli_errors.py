@@ -86,3 +86,23 @@ def test_non_empty_out_needs_overwrite(tmp_path, capsys):
     assert main(["simulate", "gait", "--out", str(out), "--quiet"]) == 2
     assert "--overwrite" in capsys.readouterr().err
     assert sorted(os.listdir(out)) == [".hidden"]
+
+
+@pytest.mark.parametrize("address", ["localhost", "10.255.255.1:9", "http://127.0.0.1:9", "127.0.0.1:notaport"])
+def test_viewer_addresses_that_cannot_be_used_are_refused_before_the_run(tmp_path, capsys, address):
+    """No rerun viewer listens there (or the address is malformed): one line, before any model is built."""
+    out = tmp_path / "out"
+    assert main(["simulate", "gait", "--out", str(out), "--quiet", "--connect", address]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("msk simulate: error:") and "\n" not in err and "Traceback" not in err, err
+    assert not out.exists()
+
+
+def test_spawn_without_a_display_is_refused_before_the_run(tmp_path, capsys, monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    out = tmp_path / "out"
+    assert main(["simulate", "gait", "--out", str(out), "--quiet", "--spawn"]) == 2
+    err = capsys.readouterr().err
+    assert "display" in err.lower() and "Traceback" not in err
+    assert not out.exists()
