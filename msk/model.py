@@ -198,9 +198,14 @@ def _knee_hinges_at_opensim_centre(spec: mujoco.MjSpec) -> None:
             joint.pos = centre * np.array([1.0, 1.0, mirror])
 
 
-def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool = False) -> mujoco.MjSpec:
+def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool = False,
+                 upper_body: bool = False) -> mujoco.MjSpec:
     spec = load_myoleg_spec()
     _knee_hinges_at_opensim_centre(spec)
+    if upper_body:  # before scaling, so the new bodies scale with the others
+        from .upper_body import add_upper_body
+
+        add_upper_body(spec)
     if hip_wraps:  # before scaling, so the wrap geometry scales with the bones
         from .wrapping import add_hip_wrap_surfaces
 
@@ -219,10 +224,10 @@ def _names(model: mujoco.MjModel, objtype: mujoco.mjtObj, count: int) -> tuple[s
     return tuple(mujoco.mj_id2name(model, objtype, i) or "" for i in range(count))
 
 
-def _rebuild(scale, implant, xml, hip_wraps=False, lai_glmax=False):
+def _rebuild(scale, implant, xml, hip_wraps=False, lai_glmax=False, upper_body=False):
     if xml is not None:
         return model_from_xml(xml)
-    return build_model(scale=scale, implant=implant, hip_wraps=hip_wraps, lai_glmax=lai_glmax)
+    return build_model(scale=scale, implant=implant, hip_wraps=hip_wraps, lai_glmax=lai_glmax, upper_body=upper_body)
 
 
 @dataclass(frozen=True, eq=False)
@@ -241,10 +246,18 @@ class MskModel:
     xml: str | None = None
     hip_wraps: bool = False
     lai_glmax: bool = False
+    upper_body: bool = False
     _cache: dict = field(default_factory=dict, repr=False)
 
     def __reduce__(self):
-        return (_rebuild, (self.scale, self.implant, self.xml, self.hip_wraps, self.lai_glmax))
+        return (_rebuild, (self.scale, self.implant, self.xml, self.hip_wraps, self.lai_glmax, self.upper_body))
+
+    @property
+    def torque_coordinates(self) -> tuple[str, ...]:
+        """Coordinates driven by ideal torque actuators, not muscles (the upper body's; empty without it)."""
+        from .upper_body import UPPER_BODY_COORDINATES
+
+        return tuple(c for c in self.coordinate_names if c in UPPER_BODY_COORDINATES) if self.upper_body else ()
 
     # ---------------------------------------------------------------- names
     def _id(self, objtype: mujoco.mjtObj, kind: str, name: str, model: mujoco.MjModel | None = None) -> int:
@@ -441,9 +454,10 @@ def _check_side(side: str) -> str:
     return side
 
 
-def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False, lai_glmax=False) -> MskModel:
+def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False, lai_glmax=False,
+            upper_body=False) -> MskModel:
     muscles = _names(model, mujoco.mjtObj.mjOBJ_ACTUATOR, model.nu)
-    mm = MskModel(model, analysis, scale, implant, tuple(coords), muscles, xml, hip_wraps, lai_glmax)
+    mm = MskModel(model, analysis, scale, implant, tuple(coords), muscles, xml, hip_wraps, lai_glmax, upper_body)
     mm.joint_id(ROOT_JOINT)
     for n in coords:
         mm.joint_id(n)
@@ -454,7 +468,7 @@ def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False, lai_g
 
 
 def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: bool = True,
-                lai_glmax: bool = True) -> MskModel:
+                lai_glmax: bool = True, upper_body: bool = True) -> MskModel:
     """Compose MyoLeg + project pieces.
 
     scale: :class:`msk.scaling.SubjectScale` or None (generic model). implant: sites of the implant head and cup.
@@ -463,12 +477,18 @@ def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: 
         moment arm at 90 deg flexion -31 mm instead of -9 mm). Default on; False gives MyoLeg's own paths.
     lai_glmax: the longer gluteus maximus tendons of Lai et al. (2017) (:data:`LAI2017_GLMAX_SLACK_SHIFT`), for
         deep hip flexion. Default on; False keeps Rajagopal 2016's (MyoLeg's).
+    upper_body: Rajagopal 2016's lumbar joint and arms (:mod:`msk.upper_body`; 13 torque-driven coordinates after
+        the legs' 14, mass taken from the torso). Default on; False gives MyoLeg's rigid, armless trunk.
     """
     implant = ImplantConfig() if implant is None else implant
-    model = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax), analysis=False)
-    analysis = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax), analysis=True)
+    model = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax, upper_body), analysis=False)
+    analysis = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax, upper_body), analysis=True)
     coords = tuple(f"{c}_{s}" for s in SIDES for c in _COORDS_PER_SIDE)
-    return _finish(model, analysis, scale, implant, coords, None, hip_wraps, lai_glmax)
+    if upper_body:
+        from .upper_body import UPPER_BODY_COORDINATES
+
+        coords += UPPER_BODY_COORDINATES
+    return _finish(model, analysis, scale, implant, coords, None, hip_wraps, lai_glmax, upper_body)
 
 
 def model_from_xml(xml: str) -> MskModel:

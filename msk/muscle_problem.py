@@ -55,7 +55,8 @@ def build_muscle_problem(model: MskModel, states: States, loads: JointLoads, *,
     """Static-optimisation arrays for every frame of ``states``.
 
     target = ``loads.coordinate_forces`` [N m]; with ``include_joint_damping`` the muscles must also overcome the
-    model's passive dof damping (``target - loads.passive_forces``).
+    model's passive dof damping (``target - loads.passive_forces``). The model's upper-body coordinates
+    (:attr:`MskModel.torque_coordinates`) get ideal torque actuators instead of reserves.
     """
     m = model.analysis_model
     d = mujoco.MjData(m)
@@ -71,4 +72,4 @@ def build_muscle_problem(model: MskModel, states: States, loads: JointLoads, *,
         arms[k] = -(g_mat[k].T @ dldq[:, idx["dof"]].T)[6:]
     target = loads.coordinate_forces - (loads.passive_forces if include_joint_damping else 0.0)
     return MuscleProblem(model.coordinate_names, model.muscle_names, arms, gain, passive, target,
-                         max_isometric_force(m))
+                         max_isometric_force(m), model.torque_coordinates)

@@ -1,8 +1,11 @@
 """Static-optimisation problem: the model-free input arrays and the QP built from them (no solver here).
 
 Decision variables per frame ``x = [a, u]``: muscle activations ``a`` (n_muscle, in [0, 1]) and scaled reserve
-actuators ``u`` (n_coord), the reserve torque being ``r = reserve_torque * u`` [N m]. The constraint is the
-equation of motion reduced to the independent coordinates::
+actuators ``u`` (n_coord), the reserve torque being ``r = reserve_torque * u`` [N m]. On the coordinates listed in
+``MuscleProblem.torque_coordinates`` (the upper body's, which no muscle crosses) ``u`` is instead an unbounded
+ideal torque actuator, ``r = torque_actuator_torque * u`` with the small penalty ``torque_actuator_weight * u^2``
+(OpenSim's CoordinateActuators on Rajagopal's upper body); reserves are the other coordinates' ``u``. The
+constraint is the equation of motion reduced to the independent coordinates::
 
     moment_arms[k] @ (force_gain[k] * a + force_passive[k]) + r = target[k]
 
@@ -63,6 +66,7 @@ class MuscleProblem:
     force_passive: [N], shape (n_frames, n_muscle), passive tension (tension positive).
     target: [N m], shape (n_frames, n_coord), net generalised force muscles + reserves must produce.
     max_force: [N], shape (n_muscle,), > 0 (maximum isometric force, used for reporting and scaling).
+    torque_coordinates: names among ``coordinate_names`` driven by ideal torque actuators instead of reserves.
     """
 
     coordinate_names: tuple[str, ...]
@@ -72,6 +76,7 @@ class MuscleProblem:
     force_passive: np.ndarray
     target: np.ndarray
     max_force: np.ndarray
+    torque_coordinates: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         for label, names in (("coordinate_names", self.coordinate_names), ("muscle_names", self.muscle_names)):
@@ -94,6 +99,12 @@ class MuscleProblem:
                            _frozen("force_passive", self.force_passive, (nf, nm), "(n_frames, n_muscle)"))
         object.__setattr__(self, "target", _frozen("target", self.target, (nf, nc), "(n_frames, n_coord)"))
         object.__setattr__(self, "max_force", _frozen("max_force", self.max_force, (nm,), "(n_muscle,)"))
+        torque = tuple(str(n) for n in self.torque_coordinates)
+        stray = [n for n in torque if n not in self.coordinate_names]
+        if stray or len(set(torque)) != len(torque):
+            raise MuscleProblemError(f"torque_coordinates {list(torque)} must be distinct names among "
+                                     f"coordinate_names; not found: {stray}")
+        object.__setattr__(self, "torque_coordinates", torque)
         if (self.force_gain < 0).any():
             k, j = np.argwhere(self.force_gain < 0)[0]
             raise MuscleProblemError(f"force_gain of muscle {self.muscle_names[j]!r} is negative at frame {k} "
@@ -115,6 +126,11 @@ class MuscleProblem:
     def n_muscle(self) -> int:
         return len(self.muscle_names)
 
+    @property
+    def torque_mask(self) -> np.ndarray:
+        """(n_coord,) bool: True on the coordinates driven by ideal torque actuators."""
+        return np.array([c in self.torque_coordinates for c in self.coordinate_names], dtype=bool)
+
 
 @dataclass(frozen=True)
 class StaticOptimizationQP:
@@ -126,7 +142,7 @@ class StaticOptimizationQP:
     constraint_matrix: shape (n_frames, n_coord, n_var) ``B_k``; constraint_rhs: (n_frames, n_coord) ``c_k``.
     lower, upper: shape (n_var,), variable bounds (activations [0, 1]; scaled reserves +-reserve_limit/torque).
     objective: casadi Function ``(x, theta) -> J``; objective_parameters: shape (n_frames, n_theta).
-    reserve_torque: [N m], shape (n_coord,), reserve torque per unit scaled reserve.
+    reserve_torque: [N m], shape (n_coord,), torque per unit scaled reserve (or torque actuator).
     """
 
     problem: MuscleProblem
@@ -172,7 +188,8 @@ def _positive_vector(name: str, value, n: int, allow_zero: bool = False) -> np.n
 def build_static_optimization(problem: MuscleProblem, *, criterion: str = "activation", weights=None,
                               reserve_torque=1.0, reserve_weight: float = 1.0, reserve_limit=None,
                               hip_force_map=None, hip_force_scale: float = 1000.0,
-                              hip_activation_weight: float = 1e-2) -> StaticOptimizationQP:
+                              hip_activation_weight: float = 1e-2, torque_actuator_torque: float = 100.0,
+                              torque_actuator_weight: float = 1e-2) -> StaticOptimizationQP:
     """Build the per-frame QP of static optimisation (see module docstring for the formulas).
 
     weights: shape (n_muscle,), > 0, activation weights ``w`` (default ones).
@@ -183,6 +200,10 @@ def build_static_optimization(problem: MuscleProblem, *, criterion: str = "activ
     hip_force_map: for ``"min_hip_force"`` only, ``(A, b)`` with A shape (n_frames, 3, n_muscle) [N/N] and
         b shape (n_frames, 3) [N]: hip reaction force = ``A[k] @ F + b[k]``.
     hip_force_scale: [N], > 0, divides the hip force in the criterion. hip_activation_weight: >= 0.
+    torque_actuator_torque: [N m], > 0, and torque_actuator_weight, > 0: strength and penalty of the unbounded
+        ideal torque actuators on ``problem.torque_coordinates`` (neither reserve_torque nor reserve_limit applies
+        there). With the defaults 100 N m costs 1 % of a fully active muscle; where no muscle crosses the
+        coordinate its torque is the net joint moment whatever the weight.
     """
     if criterion not in CRITERIA:
         raise MuscleProblemError(f"unknown criterion {criterion!r}; valid criteria: {', '.join(CRITERIA)}")
@@ -195,6 +216,10 @@ def build_static_optimization(problem: MuscleProblem, *, criterion: str = "activ
         u_max = np.full(nc, np.inf)
     else:
         u_max = _positive_vector("reserve_limit", reserve_limit, nc, allow_zero=True) / rt
+    torque = problem.torque_mask
+    rt[torque] = float(_positive_vector("torque_actuator_torque", torque_actuator_torque, 1)[0])
+    u_max[torque] = np.inf
+    u_weight = np.where(torque, float(_positive_vector("torque_actuator_weight", torque_actuator_weight, 1)[0]), rw)
     lower = np.concatenate([np.zeros(nm), -u_max])
     upper = np.concatenate([np.ones(nm), u_max])
 
@@ -206,8 +231,8 @@ def build_static_optimization(problem: MuscleProblem, *, criterion: str = "activ
     x = ca.SX.sym("x", nv)
     a, u = x[:nm], x[nm:]
     reg = ca.sum1(ca.DM(w) * a**2)
-    reserve_cost = rw * ca.sum1(u**2)
-    h_diag = np.concatenate([2.0 * w, np.full(nc, 2.0 * rw)])
+    reserve_cost = ca.sum1(ca.DM(u_weight) * u**2)
+    h_diag = np.concatenate([2.0 * w, 2.0 * u_weight])
     if criterion == "activation":
         if hip_force_map is not None:
             raise MuscleProblemError("hip_force_map is only used by criterion 'min_hip_force'")
@@ -243,7 +268,8 @@ def build_static_optimization(problem: MuscleProblem, *, criterion: str = "activ
         params = np.concatenate([AG.transpose(0, 2, 1).reshape(nf, 3 * nm), e0], axis=1)
         constant_h = False
     objective = ca.Function(f"so_{criterion}", [x, theta], [J], ["x", "theta"], ["J"])
-    names = problem.muscle_names + tuple(f"reserve:{c}" for c in problem.coordinate_names)
+    names = problem.muscle_names + tuple(f"{'torque' if t else 'reserve'}:{c}"
+                                         for c, t in zip(problem.coordinate_names, torque, strict=True))
     arrays = [B, rhs, g, c0, lower, upper, params, rt]
     for arr in arrays:
         arr.setflags(write=False)

@@ -67,9 +67,13 @@ class MuscleSolution:
     """Static-optimisation result, one row per frame; rows of failed frames are NaN.
 
     activations: shape (n_frames, n_muscle), in [0, 1]. forces: [N], (n_frames, n_muscle), tension
-    ``gain * a + passive``. reserves: [N m], (n_frames, n_coord). status: (n_frames,) int8 of
-    :class:`SolverStatus`. objective: (n_frames,) criterion value J. iterations: (n_frames,) int, -1 when the
-    plugin does not report it. solve_seconds: [s], (n_frames,) wall time of each solver call.
+    ``gain * a + passive``. reserves: [N m], (n_frames, n_coord), on ``coordinate_names``: the coordinates with
+    reserve actuators (the problem's, less its torque coordinates). upper_body_torque: [N m],
+    (n_frames, n_torque), the ideal torque actuators on ``upper_body_names`` (the problem's
+    ``torque_coordinates``; not reserves: neither counted in ``reserves`` nor in the status). status:
+    (n_frames,) int8 of :class:`SolverStatus`. objective: (n_frames,) criterion value J. iterations:
+    (n_frames,) int, -1 when the plugin does not report it. solve_seconds: [s], (n_frames,) wall time of each
+    solver call.
     """
 
     coordinate_names: tuple[str, ...]
@@ -83,6 +87,14 @@ class MuscleSolution:
     solve_seconds: np.ndarray
     criterion: str
     solver: str
+    upper_body_names: tuple[str, ...] = ()
+    upper_body_torque: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.upper_body_torque is None:
+            empty = np.zeros((self.status.shape[0], 0))
+            empty.setflags(write=False)
+            object.__setattr__(self, "upper_body_torque", empty)
 
     @property
     def n_frames(self) -> int:
@@ -170,6 +182,7 @@ def solve_qp_frames(qp: StaticOptimizationQP, *, solver: str | None = None, warm
     call = _nlp_caller(qp, nlp_options) if solver == "ipopt" else _qp_caller(qp, solver)
     prob = qp.problem
     nf, nm = prob.n_frames, prob.n_muscle
+    torque = prob.torque_mask
     X = np.full((nf, qp.n_var), np.nan)
     status = np.zeros(nf, dtype=np.int8)
     objective = np.full(nf, np.nan)
@@ -191,8 +204,8 @@ def solve_qp_frames(qp: StaticOptimizationQP, *, solver: str | None = None, warm
                 x = np.clip(x, qp.lower, qp.upper)
                 X[k] = x
                 objective[k] = qp.objective_value(k, x)
-                r_k = x[nm:] * qp.reserve_torque
-                big = np.abs(r_k).max() > reserve_threshold
+                r_k = (x[nm:] * qp.reserve_torque)[~torque]
+                big = r_k.size > 0 and np.abs(r_k).max() > reserve_threshold
                 st = SolverStatus.OPTIMAL_WITH_RESERVES if big else SolverStatus.OPTIMAL
                 warm = (x_dm, lam_x, lam_a)
         elif _is_infeasible(solver, stats):
@@ -202,11 +215,15 @@ def solve_qp_frames(qp: StaticOptimizationQP, *, solver: str | None = None, warm
             progress(k + 1, nf)
     a, u = X[:, :nm], X[:, nm:]
     forces = prob.force_gain * a + prob.force_passive
-    solution = MuscleSolution(coordinate_names=prob.coordinate_names, muscle_names=prob.muscle_names,
-                              activations=a, forces=forces, reserves=u * qp.reserve_torque, status=status,
-                              objective=objective, iterations=iterations, solve_seconds=seconds,
-                              criterion=qp.criterion, solver=solver)
-    for arr in (solution.activations, solution.forces, solution.reserves, status, objective, iterations, seconds):
+    torques = u * qp.reserve_torque
+    solution = MuscleSolution(coordinate_names=tuple(c for c, t in zip(prob.coordinate_names, torque, strict=True)
+                                                     if not t),
+                              muscle_names=prob.muscle_names, activations=a, forces=forces,
+                              reserves=torques[:, ~torque], status=status, objective=objective,
+                              iterations=iterations, solve_seconds=seconds, criterion=qp.criterion, solver=solver,
+                              upper_body_names=prob.torque_coordinates, upper_body_torque=torques[:, torque])
+    for arr in (solution.activations, solution.forces, solution.reserves, solution.upper_body_torque, status,
+                objective, iterations, seconds):
         arr.setflags(write=False)
     if raise_on_failure and solution.failed_frames:
         kinds = {k: SolverStatus(int(status[k])).name for k in solution.failed_frames}
@@ -219,10 +236,12 @@ def solve_static_optimization(problem: MuscleProblem, *, criterion: str = "activ
                               hip_force_map=None, hip_force_scale: float = 1000.0, hip_activation_weight: float = 1e-2,
                               solver: str | None = None, warm_start: bool = True, reserve_threshold: float = 1.0,
                               raise_on_failure: bool = False, nlp_options: dict | None = None,
-                              progress: Callable[[int, int], None] | None = None) -> MuscleSolution:
+                              progress: Callable[[int, int], None] | None = None,
+                              torque_actuator_torque: float = 100.0,
+                              torque_actuator_weight: float = 1e-2) -> MuscleSolution:
     """Static optimisation of every frame of ``problem``.
 
-    criterion, weights, reserve_*, hip_*: see :func:`msk.so_problem.build_static_optimization`.
+    criterion, weights, reserve_*, hip_*, torque_actuator_*: see :func:`msk.so_problem.build_static_optimization`.
     solver: a key of :data:`QP_SOLVERS` or "ipopt"; default "daqp" for "activation", "ipopt" for "min_hip_force".
     warm_start: pass the previous solved frame's primal/dual solution as the initial guess.
     reserve_threshold: [N m], a solved frame with some |reserve| above it is OPTIMAL_WITH_RESERVES.
@@ -232,6 +251,8 @@ def solve_static_optimization(problem: MuscleProblem, *, criterion: str = "activ
     qp = build_static_optimization(problem, criterion=criterion, weights=weights, reserve_torque=reserve_torque,
                                    reserve_weight=reserve_weight, reserve_limit=reserve_limit,
                                    hip_force_map=hip_force_map, hip_force_scale=hip_force_scale,
-                                   hip_activation_weight=hip_activation_weight)
+                                   hip_activation_weight=hip_activation_weight,
+                                   torque_actuator_torque=torque_actuator_torque,
+                                   torque_actuator_weight=torque_actuator_weight)
     return solve_qp_frames(qp, solver=solver, warm_start=warm_start, reserve_threshold=reserve_threshold,
                            raise_on_failure=raise_on_failure, nlp_options=nlp_options, progress=progress)

@@ -26,12 +26,14 @@ from scipy.spatial.transform import Rotation
 from ..errors import MotionFormatError
 from ..motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
 from ..signal import GRF_CUTOFF_HZ, KINEMATICS_CUTOFF_HZ, lowpass, sample_rate_hz
+from ..upper_body import UPPER_BODY_COORDINATES, UPPER_BODY_RANGES, WELDED_WRIST_COORDINATES
 from .external_loads import ExternalForceSpec, ExternalLoadsSpec, read_external_loads, write_external_loads
 from .opensim import OpenSimTable, read_opensim_table, write_opensim_table
 
 __all__ = [
     "MotionWarning",
     "MYOLEG_COORDINATES",
+    "WHOLE_BODY_COORDINATES",
     "MYOLEG_BODIES",
     "PELVIS_COORDINATES",
     "MYOLEG_RANGES",
@@ -52,15 +54,21 @@ MYOLEG_COORDINATES = tuple(f"{c}_{s}" for s in _SIDES for c in (
 #: MyoLeg bodies that an ExternalForce may be applied to.
 MYOLEG_BODIES = ("pelvis", "torso", *(f"{b}_{s}" for s in _SIDES
                                       for b in ("femur", "tibia", "patella", "talus", "calcn", "toes")))
-#: MyoLeg joint ranges [rad] (myo-sim 0.2.4 ``myolegs`` joint ``range``, equal to Rajagopal2016's coordinate ranges).
-MYOLEG_RANGES = MappingProxyType({f"{c}_{s}": (math.radians(lo), math.radians(hi)) for s in _SIDES for c, (lo, hi) in {
+#: MyoLeg joint ranges [rad] (myo-sim 0.2.4 ``myolegs`` joint ``range``, equal to Rajagopal2016's coordinate ranges),
+#: and those of the upper body the model adds (:data:`msk.upper_body.UPPER_BODY_RANGES`, Rajagopal2016's).
+MYOLEG_RANGES = MappingProxyType({**{f"{c}_{s}": (math.radians(lo), math.radians(hi)) for s in _SIDES
+                                     for c, (lo, hi) in {
     "hip_flexion": (-30, 120), "hip_adduction": (-50, 30), "hip_rotation": (-40, 40), "knee_angle": (0, 120),
-    "ankle_angle": (-40, 30), "subtalar_angle": (-20, 20), "mtp_angle": (-30, 30)}.items()})
+    "ankle_angle": (-40, 30), "subtalar_angle": (-20, 20), "mtp_angle": (-30, 30)}.items()}, **UPPER_BODY_RANGES})
+#: The whole-body model's coordinates (``build_model(upper_body=True)``): pass ``model.coordinate_names`` as
+#: ``model_coordinates`` to keep a trial's lumbar and arm columns (the default, the legs', drops them).
+WHOLE_BODY_COORDINATES = MYOLEG_COORDINATES + UPPER_BODY_COORDINATES
 #: How far [rad] data may leave a model range before import refuses them (IK results overshoot a little).
 RANGE_MARGIN_RAD = math.radians(10.0)
 PELVIS_COORDINATES = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz")
 #: Coordinates of the OpenSim model family MyoLeg comes from (Rajagopal 2016, Lai-Uhlrich 2023, Gait2392) that
-#: MyoLeg has no joint for (rigid torso, no arms, patella driven by the knee): dropped with a warning. Any other
+#: MyoLeg has no joint for (rigid torso, no arms, patella driven by the knee): dropped with a warning unless they are
+#: among ``model_coordinates`` (the whole-body model has the lumbar and arm ones; never the wrists). Any other
 #: column is an unknown coordinate (a typo or another model's) and refused unless ``unknown_coordinates="drop"``.
 KNOWN_ABSENT_COORDINATES = frozenset(
     ["lumbar_extension", "lumbar_bending", "lumbar_rotation"]
@@ -277,7 +285,8 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
     if dropped or absent:
         msg = []
         if dropped:
-            msg.append(f"dropped {len(dropped)} column(s) the model lacks: {', '.join(dropped)}")
+            msg.append(f"dropped {len(dropped)} column(s) the model lacks: {', '.join(dropped)}"
+                       + (" (the wrists are welded)" if set(dropped) & set(WELDED_WRIST_COORDINATES) else ""))
         if absent:
             msg.append(f"the file lacks {len(absent)} model coordinate(s), held at their defaults: {', '.join(absent)}")
         warnings.warn(f"{kinematics.path or 'kinematics'}: " + "; ".join(msg), MotionWarning, stacklevel=3)

@@ -65,12 +65,12 @@ def mm():
 
 def _myoleg_states(mm, rng, lin_acc):
     m = mm.model
-    coords = rng.uniform(-0.2, 0.2, (1, 14))
+    coords = rng.uniform(-0.2, 0.2, (1, len(mm.coordinate_names)))
     coords[0, mm.coordinate_index("knee_angle_r")] = 0.4
     root = np.r_[0.1, -0.2, 0.95, 1.0, 0.05, -0.03, 0.02]
     root[3:] /= np.linalg.norm(root[3:])
     qpos = mm.full_qpos(root[None], coords)
-    z6, zc = np.zeros((1, 6)), np.zeros((1, 14))
+    z6, zc = np.zeros((1, 6)), np.zeros((1, len(mm.coordinate_names)))
     root_acc = np.r_[lin_acc, 0.0, 0.0, 0.0][None]
     qvel, qacc = mm.full_qvel_qacc(coords, z6, zc, root_acc, zc)
     assert qpos.shape == (1, m.nq)
@@ -102,7 +102,7 @@ def test_reduced_forces_do_virtual_work_of_full_forces(mm):
     rng = np.random.default_rng(2)
     st = _myoleg_states(mm, rng, np.zeros(3))
     loads = inverse_dynamics(mm, st)
-    v = rng.normal(size=20)
+    v = rng.normal(size=len(mm.dof_names))
     g = mm.coupling_matrix(st.coordinates)[0]
     d = mujoco.MjData(mm.analysis_model)
     from msk.inverse_dynamics import set_analysis_state

@@ -88,14 +88,15 @@ def mm():
 def gait_like(mm):
     rng = np.random.default_rng(4)
     n = 3
-    coords = rng.uniform(-0.3, 0.3, (n, 14))
+    coords = rng.uniform(-0.3, 0.3, (n, len(mm.coordinate_names)))
     for s in "rl":
         coords[:, mm.coordinate_index(f"knee_angle_{s}")] = rng.uniform(0.1, 1.2, n)
     coords[0, mm.coordinate_index("hip_flexion_r")] = np.radians(95.0)
     root = np.tile([0.0, 0.0, 0.95, 0.99, 0.05, -0.03, 0.1], (n, 1))
     root[:, 3:] /= np.linalg.norm(root[:, 3:], axis=1, keepdims=True)
     root_vel, root_acc = rng.normal(size=(n, 6)), rng.normal(size=(n, 6)) * 3
-    cvel, cacc = rng.normal(size=(n, 14)) * 2, rng.normal(size=(n, 14)) * 20
+    nc = len(mm.coordinate_names)
+    cvel, cacc = rng.normal(size=(n, nc)) * 2, rng.normal(size=(n, nc)) * 20
     qpos = mm.full_qpos(root, coords)
     qvel, qacc = mm.full_qvel_qacc(coords, root_vel, cvel, root_acc, cacc)
     st = States(np.arange(n) * 0.01, qpos, qvel, qacc, coords, cvel, cacc, root_vel, root_acc, mm.coordinate_names)

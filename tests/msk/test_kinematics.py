@@ -108,9 +108,9 @@ def test_missing_and_unknown_coordinates(mm):
     st = states_from_motion(mm, motion)
     assert "ankle_angle_r" in st.missing_coordinates and "hip_flexion_r" not in st.missing_coordinates
     assert np.all(st.coordinates[:, mm.coordinate_index("ankle_angle_r")] == 0.0)
-    bad = Motion(t, ("hip_flexion_r", "lumbar_extension"), np.zeros((5, 2)), motion.pelvis_position,
+    bad = Motion(t, ("hip_flexion_r", "wrist_flex_r"), np.zeros((5, 2)), motion.pelvis_position,
                  motion.pelvis_rotation)
-    with pytest.raises(UnknownCoordinateError, match="lumbar_extension"):
+    with pytest.raises(UnknownCoordinateError, match="wrist_flex_r"):
         states_from_motion(mm, bad)
 
 

@@ -24,8 +24,8 @@ def _random_coords(mm, rng, n):
 
 
 def test_sizes_and_names(mm):
-    assert (mm.model.nq, mm.model.nv, mm.model.nu) == (35, 34, 80)
-    assert len(mm.dof_names) == 20 and len(mm.coordinate_names) == 14
+    assert (mm.model.nq, mm.model.nv, mm.model.nu) == (35 + 13, 34 + 13, 80)   # MyoLeg + the upper body
+    assert len(mm.dof_names) == 20 + 13 and len(mm.coordinate_names) == 14 + 13
     assert mm.mass == pytest.approx(mm.model.body_mass.sum(), rel=1e-12)
     assert mm.weight == pytest.approx(mm.mass * 9.81, rel=1e-12)
     np.testing.assert_allclose(mm.hip_centre_in_pelvis("r") * [1, 1, -1], mm.hip_centre_in_pelvis("l"))
@@ -62,8 +62,8 @@ def test_coupling_matrix_is_derivative_of_qpos(mm):
     g = mm.coupling_matrix(coords)
     h = 1e-6
     for k in range(3):
-        for i in range(14):
-            dc = np.zeros(14)
+        for i in range(len(mm.coordinate_names)):
+            dc = np.zeros(len(mm.coordinate_names))
             dc[i] = h
             qp = mm.full_qpos(mm.model.qpos0[:7][None], coords[k] + dc)[0]
             qm = mm.full_qpos(mm.model.qpos0[:7][None], coords[k] - dc)[0]

@@ -48,8 +48,8 @@ def test_moment_arms_are_minus_dl_dq(mm):
         return d.actuator_length.copy()
 
     for k in range(3):
-        for i in range(14):
-            dc = np.zeros(14)
+        for i in range(len(mm.coordinate_names)):
+            dc = np.zeros(len(mm.coordinate_names))
             dc[i] = h
             fd = -(lengths(coords[k] + dc) - lengths(coords[k] - dc)) / (2 * h)
             np.testing.assert_allclose(prob.moment_arms[k, i], fd, atol=1e-7, err_msg=mm.coordinate_names[i])

@@ -42,7 +42,7 @@ def test_moment_arms_forces_and_torques_scale(pair):
     gen, sc = pair
     s, r = SCALE.length_ratio, SCALE.mass_kg / gen.mass
     rng = np.random.default_rng(0)
-    coords = rng.uniform(-0.3, 0.3, (3, 14))
+    coords = rng.uniform(-0.3, 0.3, (3, len(gen.coordinate_names)))
     for side in "rl":
         coords[:, gen.coordinate_index(f"knee_angle_{side}")] = rng.uniform(0.1, 1.5, 3)
     st_g, st_s = _static_states(gen, coords), _static_states(sc, coords)
@@ -59,7 +59,7 @@ def test_moment_arms_forces_and_torques_scale(pair):
 
 def test_coupled_knee_translations_scale(pair):
     gen, sc = pair
-    coords = np.zeros((1, 14))
+    coords = np.zeros((1, len(gen.coordinate_names)))
     coords[0, gen.coordinate_index("knee_angle_r")] = 1.0
     dg, ds = gen.dependent(coords), sc.dependent(coords)
     slide = np.array([gen.model.jnt_type[gen.joint_id(n)] == mujoco.mjtJoint.mjJNT_SLIDE for n in gen.dependent_names])
