@@ -10,7 +10,11 @@ Gait2392 model (a different model, so only a plausibility check) -- the report s
 Printed: |HCF| [BW] at each stance peak (first / second half of right stance), RMS difference over stance,
 seconds per frame of each static optimisation, and the ratio.
 
-    python scripts/compare_opensim.py [--reference ../shared/reference] [--no-opensim]
+Ours uses the whole-body model by default (lumbar and arm columns of the IK file drive its torque-driven upper body,
+as OpenSim's CoordinateActuators drive Rajagopal's); ``--upper-body off`` runs MyoLeg's legs-only model (columns
+dropped), ``both`` runs the two against one OpenSim run and prints what the upper body changed, peak by peak.
+
+    python scripts/compare_opensim.py [--reference ../shared/reference] [--no-opensim] [--upper-body on|off|both]
 """
 
 from __future__ import annotations
@@ -188,20 +192,30 @@ def report(ours: HipForceSeries, peer: HipForceSeries, out=sys.stdout, stance=RI
 
 
 def run_ours(reference: Path, criterion: str = "activation", out=sys.stdout,
-             rajagopal_glmax: bool = False) -> tuple[HipForceSeries, float]:
+             rajagopal_glmax: bool = False, upper_body: bool = True) -> tuple[HipForceSeries, float]:
     """Our pipeline on the whole trial (no extra filtering: the IK file is filtered, OpenSim gets it as is).
 
     rajagopal_glmax: Rajagopal 2016's gluteus maximus tendons (as the OpenSim model has) instead of our default,
-    Lai et al. 2017's (msk.model.LAI2017_GLMAX_SLACK_SHIFT). Returns the right-hip series and the whole pipeline's
-    seconds per frame."""
-    from msk.io.convert import load_opensim_motion
+    Lai et al. 2017's (msk.model.LAI2017_GLMAX_SLACK_SHIFT). upper_body: the whole-body model (the trial's lumbar
+    and arm columns used) or MyoLeg's legs-only one (dropped). Returns the right-hip series and the whole
+    pipeline's seconds per frame."""
+    import warnings
+
+    from msk.io.convert import MotionWarning, load_opensim_motion
     from msk.model import build_model, default_model
     from msk.pipeline import simulate
 
     walk = reference / TRIAL
-    motion = load_opensim_motion(walk / IK_FILE, walk / GRF_FILE, walk / GRF_XML, filter_kinematics_hz=None,
-                                 filter_grf_hz=None)
-    model = build_model(lai_glmax=False) if rajagopal_glmax else default_model()
+    if rajagopal_glmax or not upper_body:
+        model = build_model(lai_glmax=not rajagopal_glmax, upper_body=upper_body)
+    else:
+        model = default_model()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", MotionWarning)
+        motion = load_opensim_motion(walk / IK_FILE, walk / GRF_FILE, walk / GRF_XML, filter_kinematics_hz=None,
+                                     filter_grf_hz=None, model_coordinates=model.coordinate_names)
+    for w in caught:
+        print(f"  import: {w.message}", file=out)
     result = simulate(motion, model=model, side="r", criterion=criterion)
     n = len(result.time)
     t = result.timings
@@ -211,10 +225,14 @@ def run_ours(reference: Path, criterion: str = "activation", out=sys.stdout,
           f"{np.median(sol.solve_seconds) * 1e3:.2f} ms); whole pipeline {t.total:.2f} s ({t.total / n * 1e3:.1f} "
           f"ms/frame); failed frames {list(sol.failed_frames)}; frames with reserves > 1 N m: "
           f"{len(sol.reserve_frames)}; max |reserve| {np.nanmax(np.abs(sol.reserves)):.2f} N m", file=out)
+    for j, name in enumerate(sol.upper_body_names):
+        tau = sol.upper_body_torque[:, j]
+        print(f"  upper-body torque {name:17s}: {np.nanmin(tau):+7.2f} .. {np.nanmax(tau):+7.2f} N m", file=out)
     hip = result.hip
     glmax = "Rajagopal 2016" if rajagopal_glmax else "Lai 2017"
-    return HipForceSeries(f"msk pipeline, MyoLeg ({result.body_weight / GRAVITY:.1f} kg, {glmax} glmax tendons), "
-                          f"criterion {criterion}",
+    body = "whole body" if upper_body else "legs only"
+    return HipForceSeries(f"msk pipeline, MyoLeg {body} ({result.body_weight / GRAVITY:.1f} kg, {glmax} glmax "
+                          f"tendons), criterion {criterion}",
                           np.asarray(result.time), hip.magnitude / hip.body_weight,
                           t.static_optimization / n), t.total / n
 
@@ -226,10 +244,16 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--no-opensim", action="store_true", help="compare with the stored Gait2392 output only")
     parser.add_argument("--rajagopal-glmax", action="store_true",
                         help="our model with Rajagopal 2016's gluteus maximus tendons, like the OpenSim model")
+    parser.add_argument("--upper-body", default="on", choices=("on", "off", "both"),
+                        help="our whole-body model (on), MyoLeg's legs-only one (off), or both against one OpenSim run")
     args = parser.parse_args(argv)
     if not (args.reference / TRIAL).is_dir():
         parser.error(f"{args.reference / TRIAL} not found (--reference)")
-    ours, pipeline_per_frame = run_ours(args.reference, args.criterion, rajagopal_glmax=args.rajagopal_glmax)
+    variants = {"on": (True,), "off": (False,), "both": (False, True)}[args.upper_body]
+    runs = []
+    for upper in variants:
+        print(f"--- ours, {'whole body' if upper else 'legs only'}", file=sys.stdout)
+        runs.append(run_ours(args.reference, args.criterion, rajagopal_glmax=args.rajagopal_glmax, upper_body=upper))
     peers = []
     if not args.no_opensim and opensim_available():
         with tempfile.TemporaryDirectory(prefix="compare_opensim_") as work:
@@ -239,10 +263,21 @@ def main(argv: list[str] | None = None) -> None:
               file=sys.stdout)
     peers.append(gait2392_reference(args.reference))
     for peer in peers:
-        report(ours, peer)
-        if peer.so_seconds_per_frame is not None:
-            print(f"  whole pipeline per frame vs OpenSim SO per frame: "
-                  f"{peer.so_seconds_per_frame / pipeline_per_frame:.0f}x", file=sys.stdout)
+        results = []
+        for ours, pipeline_per_frame in runs:
+            results.append(report(ours, peer))
+            if peer.so_seconds_per_frame is not None:
+                print(f"  whole pipeline per frame vs OpenSim SO per frame: "
+                      f"{peer.so_seconds_per_frame / pipeline_per_frame:.0f}x", file=sys.stdout)
+        if len(results) == 2:
+            legs, whole = results
+            print(f"upper body's effect against {peer.label}:", file=sys.stdout)
+            for name in ("first peak", "second peak"):
+                a, b, p = legs[f"{name} ours bw"], whole[f"{name} ours bw"], legs[f"{name} peer bw"]
+                print(f"  {name:11s}: legs only {a:.2f} BW, whole body {b:.2f} BW ({b - a:+.2f} BW); peer {p:.2f} BW",
+                      file=sys.stdout)
+            print(f"  RMS over stance: legs only {legs['rms bw']:.2f} BW, whole body {whole['rms bw']:.2f} BW",
+                  file=sys.stdout)
 
 
 if __name__ == "__main__":

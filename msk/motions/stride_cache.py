@@ -1,10 +1,10 @@
 """Solved strides kept on disk, because the gait solver takes 10-25 s and its result is deterministic.
 
-A solved stride depends only on the skeleton (the model's subject scale; muscles, wraps and implant sites play no
-part), the gait pattern and the solver's code. Its key hashes exactly those: the pattern name, the scale, the
-myo-sim version and the source text of :mod:`msk.motions`, :mod:`msk.model`, :mod:`msk.scaling` and
-:mod:`msk.kinematics`. Any change to that code gives a new key, so a stale file is never used: the stride is solved
-again (and cached).
+A solved stride depends only on the skeleton (the model's subject scale and whether it has the upper body; muscles,
+wraps and implant sites play no part), the gait pattern and the solver's code. Its key hashes exactly those: the
+pattern name, the scale, the upper body, the myo-sim version and the source text of :mod:`msk.motions`,
+:mod:`msk.model`, :mod:`msk.upper_body`, :mod:`msk.scaling` and :mod:`msk.kinematics`. Any change to that code
+gives a new key, so a stale file is never used: the stride is solved again (and cached).
 
 Where: the project ships the generic model's strides in ``assets/strides/`` (regenerate with
 ``python scripts/write_stride_assets.py``; a test fails while they are out of date), and solutions for other
@@ -30,13 +30,16 @@ from .gait_solver import StrideSolution
 __all__ = ["stride_key", "shipped_dir", "user_cache_dir", "save_stride", "load_stride", "cached_stride"]
 
 _PKG = Path(__file__).resolve().parents[1]
-_SOURCES = sorted((_PKG / "motions").glob("*.py")) + [_PKG / "model.py", _PKG / "scaling.py", _PKG / "kinematics.py"]
+_SOURCES = sorted((_PKG / "motions").glob("*.py")) + [_PKG / "model.py", _PKG / "upper_body.py", _PKG / "scaling.py",
+                                                      _PKG / "kinematics.py"]
 
 
 def stride_key(model, pattern) -> str:
     """Hex digest identifying the stride of ``pattern`` on ``model``'s skeleton with the current code."""
     h = hashlib.sha256()
-    h.update(f"{pattern.name}|{model.scale!r}|myo-sim {importlib.metadata.version('myo-sim')}".encode())
+    upper = getattr(model, "upper_body", False)
+    h.update(f"{pattern.name}|{model.scale!r}|upper body {upper}|myo-sim {importlib.metadata.version('myo-sim')}"
+             .encode())
     for path in _SOURCES:
         h.update(path.name.encode() + b"\0" + path.read_bytes())
     return h.hexdigest()[:20]
