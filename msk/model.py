@@ -8,9 +8,11 @@ hip hinges of each femur (femur-frame axes, at the hip centre, zero displacement
 tibia (normal to its two dependent knee translations), dof armature removed (a simulation stabiliser, not
 anatomy) and constraints, springs and dampers disabled (``opt.disableflags``).
 
-Independent degrees of freedom (20 for MyoLeg): the free joint's six dofs (``root_tx, root_ty, root_tz``:
-world-frame translation of the ``Full Body`` origin; ``root_rx, root_ry, root_rz``: angular velocity in the
-``Full Body`` frame, MuJoCo's convention) followed by the 14 joint coordinates in :attr:`MskModel.coordinate_names`.
+Independent degrees of freedom (33 for the whole-body model, 20 for MyoLeg's legs-only one): the free joint's six
+dofs (``root_tx, root_ty, root_tz``: world-frame translation of the ``Full Body`` origin; ``root_rx, root_ry,
+root_rz``: angular velocity in the ``Full Body`` frame, MuJoCo's convention) followed by the joint coordinates in
+:attr:`MskModel.coordinate_names`: the legs' 14, then (``upper_body=True``, :mod:`msk.upper_body`) the 13 lumbar
+and arm coordinates, driven by ideal torque actuators in static optimisation (:attr:`MskModel.torque_coordinates`).
 """
 
 from __future__ import annotations
@@ -307,7 +309,7 @@ class MskModel:
     # ---------------------------------------------------------------- coupling
     @property
     def dof_names(self) -> tuple[str, ...]:
-        """Names of the independent dofs (20 for MyoLeg): the six root dofs then the coordinates."""
+        """Names of the independent dofs (33, or 20 legs-only): the six root dofs then the coordinates."""
         return ROOT_DOF_NAMES + self.coordinate_names
 
     def _coupling(self) -> dict:
@@ -345,7 +347,7 @@ class MskModel:
     def dependent(self, coords: np.ndarray, order: int = 0) -> np.ndarray:
         """Dependent dof values (order 0) or their derivatives d^order q_dep / d q_indep^order, shape (n, n_dep).
 
-        coords: [rad or m], shape (n, 14), in :attr:`coordinate_names` order.
+        coords: [rad or m], shape (n, n_coord), in :attr:`coordinate_names` order.
         """
         c = self._coupling()
         x = np.atleast_2d(coords)[:, c["indep_col"] - 6] - c["x0"]
@@ -359,7 +361,8 @@ class MskModel:
         raise ValueError(f"order must be 0, 1 or 2, got {order}")
 
     def full_qpos(self, root_qpos: np.ndarray, coords: np.ndarray) -> np.ndarray:
-        """qpos, shape (n, nq), from the root pose (n, 7) (MuJoCo free-joint layout) and the coordinates (n, 14)."""
+        """qpos, shape (n, nq), from the root pose (n, 7) (MuJoCo free-joint layout) and the coordinates
+        (n, n_coord)."""
         c = self._coupling()
         coords = np.atleast_2d(coords)
         q = np.tile(self.model.qpos0, (coords.shape[0], 1))
