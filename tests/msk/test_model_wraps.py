@@ -27,7 +27,7 @@ def _flexion_arms(mm, flexion_deg, side="r"):
     i = mm.coordinate_index(f"hip_flexion_{side}")
 
     def lengths(q):
-        c = np.zeros(14)
+        c = np.zeros(len(mm.coordinate_names))
         c[i] = q
         d.qpos[:] = mm.full_qpos(mm.model.qpos0[:7][None], c)[0]
         mujoco.mj_fwdPosition(mm.model, d)
@@ -64,7 +64,7 @@ def test_wrapped_moment_arms_match_actuator_moment(pair):
     """MuJoCo's tendon Jacobian through the wrap equals -dL/dq by finite differences (the problem's moment arms)."""
     _, wrapped = pair
     d = mujoco.MjData(wrapped.model)
-    c = np.zeros(14)
+    c = np.zeros(len(wrapped.coordinate_names))
     c[wrapped.coordinate_index("hip_flexion_r")] = np.radians(90.0)
     d.qpos[:] = wrapped.full_qpos(wrapped.model.qpos0[:7][None], c)[0]
     mujoco.mj_forward(wrapped.model, d)
