@@ -268,7 +268,7 @@ def test_left_side_mirrors_right_side(model, name, tol_rad, tol_m, tol_bw):
     derivatives, ~1e-5 BW). The one-legged stance is solved per side, and MyoLeg is mirror-symmetric only to
     ~1e-4 (e.g. its pelvis-frame quaternion 0.50040/0.49960), which moves that solution by ~3e-4 rad."""
     right, left = _motion(model, name, "r"), _motion(model, name, "l")
-    swap = {n: n[:-1] + {"r": "l", "l": "r"}[n[-1]] for n in right.coordinate_names}
+    swap = {n: n[:-1] + {"r": "l", "l": "r"}[n[-1]] if n[-2:] in ("_r", "_l") else n for n in right.coordinate_names}
     idx = [right.coordinate_names.index(swap[n]) for n in left.coordinate_names]
     np.testing.assert_allclose(left.coordinates, right.coordinates[:, idx], atol=tol_rad)
     mirror = np.diag([-1.0, 1.0, 1.0])

@@ -62,7 +62,9 @@ def test_balanced_motion_has_no_residual_and_no_reserves(mm, run):
     assert np.abs(res.reserves).max() < 1.0  # [N m]: the muscles suffice
     # stages agree: muscles + reserves produce the inverse-dynamics target, reactions come from the maps
     p, sol = res.muscle_problem, res.muscle_solution
-    produced = np.einsum("nij,nj->ni", p.moment_arms, sol.forces) + sol.reserves
+    actuators = np.zeros_like(p.target)   # reserves on the legs, ideal torque actuators on the upper body
+    actuators[:, ~p.torque_mask], actuators[:, p.torque_mask] = sol.reserves, sol.upper_body_torque
+    produced = np.einsum("nij,nj->ni", p.moment_arms, sol.forces) + actuators
     np.testing.assert_allclose(produced, p.target, atol=1e-6 * np.abs(p.target).max())
     np.testing.assert_allclose(res.hip.force_femur, res.reaction_maps.hip_r.force(sol.forces))
     assert res.body_weight == mm.weight and res.hip.body_weight == mm.weight
