@@ -96,10 +96,11 @@ def test_min_hip_force_beats_activation_criterion_on_its_objective(mm, run):
     ref = simulate(sub, model=mm)
     assert low.failed_frames == ()
 
-    def objective(r):  # msk.so_problem defaults: hip_force_scale 1000 N, activation weight 1e-2, reserves u^2
-        a = r.muscle_solution.activations
+    def objective(r):  # msk.so_problem defaults: hip_force_scale 1000 N, activation weight 1e-2, reserves u^2,
+        a = r.muscle_solution.activations  # upper-body torque actuators 1e-2 (tau / 100 N m)^2
         return ((r.hip.magnitude / 1000.0) ** 2 + 1e-2 * (a**2).sum(axis=1)
-                + (r.muscle_solution.reserves**2).sum(axis=1))
+                + (r.muscle_solution.reserves**2).sum(axis=1)
+                + 1e-2 * ((r.muscle_solution.upper_body_torque / 100.0) ** 2).sum(axis=1))
 
     np.testing.assert_allclose(objective(low), low.muscle_solution.objective, rtol=1e-6)
     assert np.all(objective(low) <= objective(ref) * (1 + 1e-6))
