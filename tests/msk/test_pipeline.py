@@ -62,7 +62,9 @@ def test_balanced_motion_has_no_residual_and_no_reserves(mm, run):
     assert np.abs(res.reserves).max() < 1.0  # [N m]: the muscles suffice
     # stages agree: muscles + reserves produce the inverse-dynamics target, reactions come from the maps
     p, sol = res.muscle_problem, res.muscle_solution
-    produced = np.einsum("nij,nj->ni", p.moment_arms, sol.forces) + sol.reserves
+    actuators = np.zeros_like(p.target)   # reserves on the legs, ideal torque actuators on the upper body
+    actuators[:, ~p.torque_mask], actuators[:, p.torque_mask] = sol.reserves, sol.upper_body_torque
+    produced = np.einsum("nij,nj->ni", p.moment_arms, sol.forces) + actuators
     np.testing.assert_allclose(produced, p.target, atol=1e-6 * np.abs(p.target).max())
     np.testing.assert_allclose(res.hip.force_femur, res.reaction_maps.hip_r.force(sol.forces))
     assert res.body_weight == mm.weight and res.hip.body_weight == mm.weight
@@ -94,10 +96,11 @@ def test_min_hip_force_beats_activation_criterion_on_its_objective(mm, run):
     ref = simulate(sub, model=mm)
     assert low.failed_frames == ()
 
-    def objective(r):  # msk.dynamics.so_problem defaults: hip_force_scale 1000 N, activation weight 1e-2, reserves u^2
-        a = r.muscle_solution.activations
+    def objective(r):  # msk.dynamics.so_problem defaults: hip_force_scale 1000 N, activation weight 1e-2, reserves u^2,
+        a = r.muscle_solution.activations  # upper-body torque actuators 1e-2 (tau / 100 N m)^2
         return ((r.hip.magnitude / 1000.0) ** 2 + 1e-2 * (a**2).sum(axis=1)
-                + (r.muscle_solution.reserves**2).sum(axis=1))
+                + (r.muscle_solution.reserves**2).sum(axis=1)
+                + 1e-2 * ((r.muscle_solution.upper_body_torque / 100.0) ** 2).sum(axis=1))
 
     np.testing.assert_allclose(objective(low), low.muscle_solution.objective, rtol=1e-6)
     assert np.all(objective(low) <= objective(ref) * (1 + 1e-6))
