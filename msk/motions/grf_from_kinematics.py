@@ -1,0 +1,364 @@
+"""Ground reactions from kinematics alone: the whole-body wrench, shared over the contacts the motion makes.
+
+For a measured motion without force plates (``msk simulate --kinematics X.mot`` and no ``--grf``).
+
+Total wrench
+------------
+The free joint's rows of ``M(q) qacc + c(q, qvel)`` (recursive Newton-Euler with no external force) are what the
+environment must supply (:func:`msk.motions.grf.required_wrench`): force ``F`` and moment ``M`` about the world
+origin, world frame (z up). The same kinematic states as inverse dynamics are used (``filter_hz`` likewise), so
+the predicted reactions balance inverse dynamics to round-off.
+
+Contact detection
+-----------------
+Each :class:`ContactCandidate` is a body the reaction is applied to (``calcn_r`` for a foot, as force plates
+are applied) and a few points fixed on the bodies that touch (foot: both sides of the heel, both sides of the
+ball under the metatarsal heads, on ``calcn``, and the toe tip on ``toes``). A point is *in contact* in a frame
+when it is within ``height`` of its supporting level and slower than ``speed``; the candidate is in contact when
+any of its points is. The floor level is *detected*: the lowest height of any floor-candidate point over the
+trial, so a motion whose floor is not at z = 0 (offset pelvis height, unscaled model) works unchanged. A
+candidate with a fixed ``level`` (a seat at its height) is measured from that level instead.
+Defaults :data:`CONTACT_HEIGHT` and :data:`CONTACT_SPEED` are documented beside them.
+
+Sharing rule
+------------
+Double support is statically indeterminate; the rule chosen is a minimal-norm distribution over the contacting
+points, solved as a small non-negative least-squares problem per frame (a QP; ``scipy.optimize.nnls``):
+
+    min sum_j x_j^2   subject to   x_j >= 0,  sum_j x_j = 1,  sum_j x_j p_j = p*
+
+with ``x_j`` the share of the vertical force ``F_z`` carried by contacting point ``j`` at ``p_j`` (horizontal
+position) and ``p*`` the dynamic centre of pressure (floor point about which the required moment is vertical,
+:func:`msk.motions.grf.dynamic_cop`). Its solution is a linear pressure field over the points (``x_j = a + b .
+p_j``), which for two feet is the lever rule: each foot's share falls linearly with the distance of ``p*`` from
+it. With the sole points of each foot only where they touch (the trailing foot on its ball and toe, the leading
+one on its heel), ``p*`` leaves the trailing forefoot for the leading heel during double support, so the shares
+pass continuously from one foot to the other, with the motion itself deciding when, as in the smooth transition
+assumption (Ren, Jones & Howard 2008, J Biomech 41:2750), but without its fixed decay curve and its need of an
+event-based double-support duration. When ``p*`` lies outside the support polygon of the contacting points
+(kinematic noise, late detection) the equality rows are satisfied in the least-squares sense (weighted heavily)
+and the remaining mismatch is taken up by the exact assembly below. A per-point friction cone is not needed:
+the shear assigned below is proportional to each foot's load.
+
+Assembly (exact)
+----------------
+From the point shares, each contact ``i`` gets a weight ``w_i`` (sum 1) and a reference point ``c_i`` (its
+load-weighted point centroid on its level). Its force is ``F_i = w_i F + w_i F_z ((pbar - c_i) . e) e / h``
+(``pbar = sum w_i c_i``, ``e`` the pelvis' horizontal forward direction, ``h`` the centre of mass height above the
+floor): the virtual-pivot split of :mod:`msk.motions.grf` (Maus et al. 2010, J Exp Biol 213:2734; the trailing
+foot propels while the leading foot brakes); the added terms sum to zero. Every centre of pressure is then moved
+by one horizontal shift ``s`` solving ``(sum_i (c_i + s) x F_i)_horizontal = M_horizontal`` and the vertical
+remainder of the moment is shared by the weights as free torque. The wrenches therefore sum to ``(F, M)`` to
+round-off in every frame with a contact. Frames where ``F_z`` is below :data:`MIN_VERTICAL_FRACTION` of body
+weight (the centre of pressure is undefined) share the force by point count at the point centroids and carry the
+whole moment remainder as free torque (listed in :attr:`GroundContact.unloaded_frames`); frames with no contact
+(flight) get no reaction and keep the wrench as a residual (:attr:`GroundContact.flight_frames`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from scipy.optimize import nnls
+
+from ..dynamics.kinematics import states_from_motion
+from ..errors import MskError, UnknownNameError
+from ..model import ROOT_BODY
+from ..motion import GroundReaction, Motion
+from .grf import dynamic_cop
+
+__all__ = ["ContactCandidate", "GroundContact", "NoContactError", "foot_candidate", "default_candidates",
+           "detect_contacts", "ground_reactions_from_kinematics", "with_kinematic_ground_reactions",
+           "CONTACT_HEIGHT", "CONTACT_SPEED", "MIN_VERTICAL_FRACTION"]
+
+#: [m] a point is in contact within this height of its level. Sole points of MyoLeg sit 0-15 mm above the
+#: detected floor while loaded on the shared walking trials (foot-mesh vs marker-fit mismatch); 30 mm keeps that
+#: margin and still rejects a swinging foot (toe clearance ~ 15-20 mm above its stance height happens only at
+#: speed, see :data:`CONTACT_SPEED`).
+CONTACT_HEIGHT = 0.03
+#: [m/s] ...and slower than this. A loaded sole point moves < ~0.3 m/s (rolling, soft-tissue and marker noise);
+#: a swinging foot moves at 1-4 m/s, a landing heel slows below 0.6 m/s within ~20 ms of touch-down.
+CONTACT_SPEED = 0.6
+#: frames whose required vertical force is below this fraction of body weight have no centre of pressure
+MIN_VERTICAL_FRACTION = 0.05
+_LEVER_WEIGHT = 100.0  # weight of the equality rows of the sharing problem (unit: shares, and metres / _LEVER)
+_LEVER = 0.1  # [m] length scale of the moment rows
+
+
+class NoContactError(MskError):
+    """The motion never touches the ground, so no ground reaction can be predicted."""
+
+
+@dataclass(frozen=True)
+class ContactCandidate:
+    """A body that may touch a supporting surface.
+
+    name: label (e.g. ``"foot_r"``). body: model body the reaction is applied to (``"calcn_r"``).
+    point_bodies: body of each contact point; points: [m] (k, 3) each point in its body's frame.
+    height: [m] contact when within this height of the level; speed: [m/s] and slower than this.
+    level: [m] world height of the supporting surface (a seat); ``None``: the detected floor.
+    """
+
+    name: str
+    body: str
+    point_bodies: tuple[str, ...]
+    points: np.ndarray
+    height: float = CONTACT_HEIGHT
+    speed: float = CONTACT_SPEED
+    level: float | None = None
+
+    def __post_init__(self) -> None:
+        pts = np.array(self.points, dtype=np.float64)
+        if pts.ndim != 2 or pts.shape[1] != 3 or pts.shape[0] != len(self.point_bodies) or not pts.size:
+            raise ValueError(f"contact {self.name!r}: points must be (k, 3) with k = len(point_bodies) >= 1, "
+                             f"got {pts.shape} for {len(self.point_bodies)} bodies")
+        if not np.isfinite(pts).all():
+            raise ValueError(f"contact {self.name!r}: points are not finite")
+        if not (self.height > 0 and self.speed > 0):
+            raise ValueError(f"contact {self.name!r}: height and speed must be > 0")
+        pts.setflags(write=False)
+        object.__setattr__(self, "point_bodies", tuple(self.point_bodies))
+        object.__setattr__(self, "points", pts)
+
+
+@dataclass(frozen=True)
+class GroundContact:
+    """Predicted ground reactions and how they were found.
+
+    ground_reactions: one per candidate (zero force when not in contact), world frame.
+    candidates: names of the candidates, in order. in_contact: (n, n_candidates) bool.
+    point_contact: (n, n_points) bool, every candidate's points in order. floor_height: [m] detected floor (world z).
+    residual_force [N], residual_moment [N m] about the world origin: (n, 3) wrench the reactions leave
+    unbalanced (round-off, except in flight frames). flight_frames: frames with no contact.
+    unloaded_frames: frames in contact whose required vertical force is below ``MIN_VERTICAL_FRACTION`` BW.
+    """
+
+    ground_reactions: tuple[GroundReaction, ...]
+    candidates: tuple[str, ...]
+    in_contact: np.ndarray
+    point_contact: np.ndarray
+    floor_height: float
+    residual_force: np.ndarray
+    residual_moment: np.ndarray
+    flight_frames: tuple[int, ...]
+    unloaded_frames: tuple[int, ...]
+
+    def __post_init__(self) -> None:
+        for name in ("in_contact", "point_contact", "residual_force", "residual_moment"):
+            a = np.array(getattr(self, name))
+            a.setflags(write=False)
+            object.__setattr__(self, name, a)
+
+
+def _mesh_points(model, bodies: tuple[int, ...], frame: int) -> np.ndarray:
+    """[m] vertices of the meshes on ``bodies``, in the frame of body ``frame``, at qpos0."""
+    m = model.model
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    rot, pos = d.xmat[frame].reshape(3, 3), d.xpos[frame]
+    pts = []
+    for g in range(m.ngeom):
+        if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_MESH and m.geom_bodyid[g] in bodies:
+            mid = m.geom_dataid[g]
+            v = m.mesh_vert[m.mesh_vertadr[mid]:m.mesh_vertadr[mid] + m.mesh_vertnum[mid]]
+            pts.append((v @ d.geom_xmat[g].reshape(3, 3).T + d.geom_xpos[g] - pos) @ rot)
+    return np.vstack(pts) if pts else np.empty((0, 3))
+
+
+def foot_candidate(model, side: str, **rule) -> ContactCandidate:
+    """The ``side`` foot as a contact candidate, applied to ``calcn_<side>``.
+
+    Points (from the foot meshes at qpos0, so they follow a scaled foot): the two sides of the heel pad and of the
+    ball (metatarsal heads, at the mtp joint) on the sole line of ``calcn``, and the toe tip on ``toes``.
+    rule: ``height``, ``speed`` of :class:`ContactCandidate`.
+    """
+    from .foot import sole_of
+
+    if side not in ("r", "l"):
+        raise UnknownNameError("side", str(side), ("r", "l"))
+    calcn, toes = model.body_id(f"calcn_{side}"), model.body_id(f"toes_{side}")
+    sole = sole_of(model, side)
+    line = sole.heel[1]
+    m = model.model
+    mtp_x = float(m.body_pos[toes][0])  # toes body origin (mtp joint) in the calcn frame
+    low = _mesh_points(model, (calcn,), calcn)
+    low = low[low[:, 1] < line + 0.015]
+
+    def half_width(x0: float, x1: float) -> tuple[float, float]:
+        band = low[(low[:, 0] >= x0) & (low[:, 0] <= x1), 2]
+        return (float(band.min()), float(band.max())) if band.size else (sole.z - 0.02, sole.z + 0.02)
+
+    heel = half_width(sole.heel[0], sole.heel[0] + 0.04)
+    ball = half_width(mtp_x - 0.03, mtp_x + 0.01)
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    tip_world = d.xpos[calcn] + d.xmat[calcn].reshape(3, 3) @ np.array([sole.toe[0], line, sole.z])
+    tip_in_toes = d.xmat[toes].reshape(3, 3).T @ (tip_world - d.xpos[toes])
+    points = np.array([[sole.heel[0], line, heel[0]], [sole.heel[0], line, heel[1]],
+                       [mtp_x, line, ball[0]], [mtp_x, line, ball[1]], tip_in_toes])
+    bodies = (f"calcn_{side}",) * 4 + (f"toes_{side}",)
+    return ContactCandidate(f"foot_{side}", f"calcn_{side}", bodies, points, **rule)
+
+
+def default_candidates(model) -> tuple[ContactCandidate, ...]:
+    """Both feet (right, left), with the default detection rule."""
+    return (foot_candidate(model, "r"), foot_candidate(model, "l"))
+
+
+def _pass(model, motion: Motion, candidates, filter_hz):
+    """Required wrench (n, 3) x 2, centre of mass (n, 3) and every candidate point's world position (n, P, 3)."""
+    m = model.model
+    d = mujoco.MjData(m)
+    states = states_from_motion(model, motion, filter_hz=filter_hz)
+    rv = model.coupling.root_v
+    fb = model.body_id(ROOT_BODY)
+    ids = np.array([model.body_id(b) for c in candidates for b in c.point_bodies], dtype=int)
+    local = np.vstack([c.points for c in candidates])
+    n = motion.n_frames
+    force, moment, com = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
+    points = np.empty((n, local.shape[0], 3))
+    out = np.zeros(m.nv)
+    for k in range(n):
+        d.qpos[:], d.qvel[:] = states.qpos[k], states.qvel[k]
+        mujoco.mj_forward(m, d)
+        com[k] = d.subtree_com[0]
+        points[k] = d.xpos[ids] + np.einsum("pij,pj->pi", d.xmat[ids].reshape(-1, 3, 3), local)
+        d.qacc[:] = states.qacc[k]
+        mujoco.mj_rne(m, d, 1, out)
+        f = out[rv:rv + 3]
+        force[k] = f
+        moment[k] = d.xmat[fb].reshape(3, 3) @ out[rv + 3:rv + 6] + np.cross(d.xpos[fb], f)
+    return force, moment, com, points
+
+
+def detect_contacts(time: np.ndarray, points: np.ndarray, candidates, floor: float | None = None
+                    ) -> tuple[np.ndarray, float, np.ndarray]:
+    """Point contact flags (n, P) of world points ``points`` [m] (n, P, 3) at ``time`` [s], the floor height [m]
+    and the floor velocity [m/s] (3,).
+
+    floor: world height of the floor; ``None``: detected (module docstring, *Contact detection*).
+    """
+    owner = np.concatenate([np.full(len(c.point_bodies), i) for i, c in enumerate(candidates)])
+    on_floor = np.array([candidates[i].level is None for i in owner])
+    height = np.array([candidates[i].height for i in owner])
+    speed = np.array([candidates[i].speed for i in owner])
+    vel = np.gradient(points, time, axis=0) if points.shape[0] > 1 else np.zeros_like(points)
+    n = points.shape[0]
+    floor_v = np.zeros(3)
+    if on_floor.any():
+        fp, fv = points[:, on_floor], vel[:, on_floor]
+        lowest = fp[:, :, 2].argmin(axis=1)
+        low_v = fv[np.arange(n), lowest]
+        floor_v = np.median(low_v, axis=0)
+        floor_v[2] = 0.0
+        if floor is None:
+            z = fp[np.arange(n), lowest, 2]
+            slow = np.linalg.norm(low_v - floor_v, axis=1) < speed[on_floor].min()
+            floor = float(np.median(z[slow]) if slow.any() else z.min())
+    floor = 0.0 if floor is None else float(floor)
+    level = np.array([floor if candidates[i].level is None else candidates[i].level for i in owner])
+    rel = vel - np.where(on_floor[:, None], floor_v, 0.0)
+    low = points[:, :, 2] - level < height
+    slow = np.linalg.norm(rel, axis=2) < speed
+    return low & slow, floor, floor_v
+
+
+def _point_shares(p_star: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    """Shares x (k,) >= 0 of the contacting points at horizontal positions ``pts`` (k, 2) (module docstring)."""
+    k = pts.shape[0]
+    a = np.vstack([_LEVER_WEIGHT * np.ones((1, k)), _LEVER_WEIGHT * (pts - p_star).T / _LEVER, np.eye(k)])
+    b = np.concatenate([[_LEVER_WEIGHT], np.zeros(2 + k)])
+    x, _ = nnls(a, b)
+    s = x.sum()
+    return x / s if s > 0 else np.full(k, 1.0 / k)
+
+
+def ground_reactions_from_kinematics(model, motion: Motion, *,
+                                     contacts: tuple[ContactCandidate, ...] | None = None,
+                                     filter_hz: float | None = None, floor_height: float | None = None
+                                     ) -> GroundContact:
+    """Ground reactions that balance ``motion`` on ``model``, shared over its detected contacts.
+
+    contacts: candidates (default :func:`default_candidates`: both feet). filter_hz: [Hz] as given to inverse
+    dynamics (:func:`msk.simulate`), so the reactions balance its states. floor_height: [m] world height of the
+    floor (``None``: detected). Raises :class:`NoContactError` when no candidate touches in any frame and
+    :class:`~msk.errors.UnknownNameError` for a body the model lacks. See the module docstring.
+    """
+    candidates = default_candidates(model) if contacts is None else tuple(contacts)
+    if not candidates:
+        raise ValueError("contacts is empty: give at least one ContactCandidate")
+    for c in candidates:
+        model.body_id(c.body)
+        for b in c.point_bodies:
+            model.body_id(b)
+    force, moment, com, points = _pass(model, motion, candidates, filter_hz)
+    flags, floor, _floor_v = detect_contacts(motion.time, points, candidates, floor_height)
+    owner = np.concatenate([np.full(len(c.point_bodies), i) for i, c in enumerate(candidates)])
+    nc, n = len(candidates), motion.n_frames
+    in_contact = np.stack([flags[:, owner == i].any(axis=1) for i in range(nc)], axis=1)
+    if not in_contact.any():
+        h = (points[:, :, 2] - floor)
+        raise NoContactError(
+            f"motion {motion.name!r}: no contact in any of its {n} frames: no point of "
+            f"{', '.join(c.name for c in candidates)} is within {1e3 * min(c.height for c in candidates):.0f} mm "
+            f"of the floor (z = {floor:.3f} m, the lowest point over the trial) while slower than "
+            f"{min(c.speed for c in candidates):g} m/s (lowest point height {1e3 * h.min():.0f} mm, slowest point "
+            f"{np.linalg.norm(np.gradient(points, motion.time, axis=0), axis=2).min() if n > 1 else 0.0:.2f} m/s)."
+            " Is the motion in metres, y-up in the OpenSim file (z-up once read), and do its feet touch the floor?")
+    level = np.array([floor if c.level is None else c.level for c in candidates])
+    on_level = points.copy()
+    on_level[:, :, 2] = level[owner]
+    p_star, _ = dynamic_cop(force, moment, floor)
+    e = motion.pelvis_rotation[:, :, 0].copy()
+    e[:, 2] = 0.0
+    e /= np.linalg.norm(e, axis=1, keepdims=True)
+    h = com[:, 2] - floor
+    weight = model.weight
+    f_out = np.zeros((nc, n, 3))
+    p_out = np.zeros((nc, n, 3))
+    t_out = np.zeros((nc, n, 3))
+    flight, unloaded = [], []
+    for k in range(n):
+        active = flags[k]
+        p_out[:, k] = [on_level[k, owner == i].mean(axis=0) for i in range(nc)]
+        if not active.any():
+            flight.append(k)
+            continue
+        idx = np.flatnonzero(active)
+        loaded = force[k, 2] > MIN_VERTICAL_FRACTION * weight
+        x = _point_shares(p_star[k, :2], on_level[k, idx, :2]) if loaded else np.full(idx.size, 1.0 / idx.size)
+        w = np.array([x[owner[idx] == i].sum() for i in range(nc)])
+        c = p_out[:, k].copy()
+        for i in np.flatnonzero(w > 0):
+            sel = owner[idx] == i
+            c[i] = (x[sel, None] * on_level[k, idx[sel]]).sum(axis=0) / w[i]
+        f_i = w[:, None] * force[k]
+        if not loaded:
+            rest = moment[k] - np.cross(c, f_i).sum(axis=0)
+            f_out[:, k], p_out[:, k], t_out[:, k] = f_i, c, w[:, None] * rest
+            unloaded.append(k)
+            continue
+        pbar = w @ c
+        if h[k] > 0:
+            f_i = f_i + (w * force[k, 2] / h[k] * ((pbar - c) @ e[k]))[:, None] * e[k]
+        r = moment[k] - np.cross(c, f_i).sum(axis=0)
+        shift = np.array([-r[1] / force[k, 2], r[0] / force[k, 2], 0.0])
+        p_i = c + shift
+        tz = moment[k, 2] - np.cross(p_i, f_i).sum(axis=0)[2]
+        f_out[:, k], p_out[:, k] = f_i, p_i
+        t_out[:, k, 2] = w * tz
+    grfs = tuple(GroundReaction(cand.body, f_out[i], p_out[i], t_out[i]) for i, cand in enumerate(candidates))
+    res_f = force - f_out.sum(axis=0)
+    res_m = moment - (np.cross(p_out, f_out) + t_out).sum(axis=0)
+    return GroundContact(grfs, tuple(c.name for c in candidates), in_contact, flags, floor, res_f, res_m,
+                         tuple(flight), tuple(unloaded))
+
+
+def with_kinematic_ground_reactions(model, motion: Motion, *, contacts: tuple[ContactCandidate, ...] | None = None,
+                                    filter_hz: float | None = None) -> Motion:
+    """``motion`` with its ground reactions replaced by :func:`ground_reactions_from_kinematics`'s."""
+    grfs = ground_reactions_from_kinematics(model, motion, contacts=contacts, filter_hz=filter_hz).ground_reactions
+    return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
+                  motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)
