@@ -1,0 +1,193 @@
+"""Ground reactions from kinematics: exact balance, a static closed form, contact detection, bad inputs."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from msk.errors import MskError, UnknownNameError
+from msk.motion import Motion
+from msk.motions.grf import required_wrench
+from msk.motions.grf_from_kinematics import (
+    ContactCandidate,
+    NoContactError,
+    foot_candidate,
+    ground_reactions_from_kinematics,
+    with_kinematic_ground_reactions,
+)
+
+
+@pytest.fixture(scope="module")
+def model():
+    from msk.model import default_model
+
+    return default_model()
+
+
+def _static(model, n=6, coords=None, lift=0.0, sway=0.0, speed=0.0):
+    """The model's neutral standing pose (qpos0: feet flat, side by side) held for ``n`` frames at 100 Hz.
+
+    coords: {name: value [rad]}; lift [m]: pelvis raised; sway [m]: amplitude of a 1 Hz sideways pelvis sway;
+    speed [m/s]: the whole body translating forward (-y) at that speed.
+    """
+    import mujoco
+
+    m = model.model
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    pelvis = model.body_id("pelvis")
+    t = np.arange(n) * 0.01
+    q = np.zeros((n, len(model.coordinate_names)))
+    for name, value in (coords or {}).items():
+        q[:, model.coordinate_names.index(name)] = value
+    pos = np.tile(d.xpos[pelvis], (n, 1))
+    pos[:, 2] += lift
+    pos[:, 0] += sway * np.sin(2 * np.pi * t)
+    pos[:, 1] -= speed * t
+    rot = np.tile(d.xmat[pelvis].reshape(3, 3), (n, 1, 1))
+    u, _s, vt = np.linalg.svd(rot)
+    return Motion(t, model.coordinate_names, q, pos, u @ vt, name="static")
+
+
+def test_static_symmetric_stance_each_foot_carries_half_under_the_centre_of_mass(model):
+    """Quiet standing, feet side by side: F = (0, 0, W/2) per foot, each CoP level with the CoM (fore-aft) and
+    on the floor, no free torque. (MyoLeg's two feet mirror each other within 0.3 mm at qpos0.)"""
+    import mujoco
+
+    motion = _static(model)
+    contact = ground_reactions_from_kinematics(model, motion)
+    assert contact.in_contact.all() and not contact.flight_frames
+    d = mujoco.MjData(model.model)
+    mujoco.mj_kinematics(model.model, d)
+    mujoco.mj_comPos(model.model, d)
+    com = d.subtree_com[0]
+    w = model.weight
+    for g in contact.ground_reactions:
+        np.testing.assert_allclose(g.force, np.tile([0.0, 0.0, w / 2], (motion.n_frames, 1)), atol=2e-3 * w)
+        np.testing.assert_allclose(g.point[:, 1], com[1], atol=1e-3)  # fore-aft (world -y is forward)
+        np.testing.assert_allclose(g.point[:, 2], contact.floor_height, atol=1e-12)
+        np.testing.assert_allclose(g.torque, 0.0, atol=1e-5 * w)  # the 0.3 mm asymmetry: ~1 mN m
+    right, left = contact.ground_reactions
+    assert right.body == "calcn_r" and left.body == "calcn_l"
+    # the two CoPs straddle the CoM, and their load-weighted mean is under it
+    mean = (right.force[:, 2:] * right.point + left.force[:, 2:] * left.point) / w
+    np.testing.assert_allclose(mean[:, :2], np.tile(com[:2], (motion.n_frames, 1)), atol=1e-4)  # qpos0 vs spline
+    assert (right.point[:, 0] < com[0]).all() and (left.point[:, 0] > com[0]).all()  # right side is -x
+
+
+def test_predicted_reactions_balance_inverse_dynamics(model):
+    """Oracle: a swaying double stance; the wrenches sum to the required one (computed by msk.motions.grf) and the
+    residuals of inverse dynamics (mj_applyFT on the feet) vanish."""
+    from msk.dynamics.inverse_dynamics import inverse_dynamics
+    from msk.dynamics.kinematics import states_from_motion
+
+    motion = _static(model, n=40, sway=0.03, coords={"hip_flexion_r": 0.2, "knee_angle_r": 0.3,
+                                                     "ankle_angle_r": 0.1})
+    contact = ground_reactions_from_kinematics(model, motion)
+    force, moment = required_wrench(model, motion)
+    total_f = sum(g.force for g in contact.ground_reactions)
+    total_m = sum(np.cross(g.point, g.force) + g.torque for g in contact.ground_reactions)
+    w = model.weight
+    assert np.abs(total_f - force).max() < 1e-9 * w
+    assert np.abs(total_m - moment).max() < 1e-9 * w
+    assert np.abs(contact.residual_force).max() < 1e-9 * w
+    moved = with_kinematic_ground_reactions(model, motion)
+    loads = inverse_dynamics(model, states_from_motion(model, moved), moved.ground_reactions)
+    assert np.abs(loads.residual_force).max() < 1e-6 * w
+    assert np.abs(loads.residual_moment).max() < 1e-6 * w
+    for g in contact.ground_reactions:
+        assert g.force[:, 2].min() >= 0.0
+        assert np.abs(g.torque[:, :2]).max() < 1e-9
+
+
+def test_lifted_foot_is_not_in_contact_and_the_stance_foot_takes_everything(model):
+    """Right hip and knee flexed so that the right sole is >= 10 cm above the floor: only the left foot touches."""
+    motion = _static(model, coords={"hip_flexion_r": 0.9, "knee_angle_r": 1.6})
+    contact = ground_reactions_from_kinematics(model, motion)
+    right_points = foot_candidate(model, "r")
+    assert right_points.name == "foot_r"
+    assert not contact.in_contact[:, 0].any() and contact.in_contact[:, 1].all()
+    force, moment = required_wrench(model, motion)
+    right, left = contact.ground_reactions
+    np.testing.assert_allclose(right.force, 0.0, atol=0.0)
+    np.testing.assert_allclose(left.force, force, atol=1e-9 * model.weight)
+    # single support: the CoP is the dynamic centre of pressure, under the CoM for a static pose
+    assert np.abs(left.torque[:, :2]).max() < 1e-9
+
+
+def test_lift_height_of_the_test_pose(model):
+    """The pose of the test above lifts the right sole by at least 10 cm (so the test tests what it says)."""
+    import mujoco
+
+    motion = _static(model, n=1, coords={"hip_flexion_r": 0.9, "knee_angle_r": 1.6})
+    from msk.dynamics.kinematics import states_from_motion
+
+    d = mujoco.MjData(model.model)
+    d.qpos[:] = states_from_motion(model, motion).qpos[0]
+    mujoco.mj_kinematics(model.model, d)
+    heights = {}
+    for side in ("r", "l"):
+        c = foot_candidate(model, side)
+        ids = [model.body_id(b) for b in c.point_bodies]
+        heights[side] = min((d.xpos[i] + d.xmat[i].reshape(3, 3) @ p)[2] for i, p in zip(ids, c.points))
+    assert heights["r"] - heights["l"] > 0.10
+
+
+def test_flight_frames_keep_the_residual(model):
+    """A jump: frames raised 0.2 m are in flight; their wrench stays as residual and is reported."""
+    motion = _static(model, n=12)
+    lift = np.where((np.arange(12) >= 4) & (np.arange(12) < 8), 0.2, 0.0)
+    pos = motion.pelvis_position.copy()
+    pos[:, 2] += lift
+    jump = Motion(motion.time, motion.coordinate_names, motion.coordinates, pos, motion.pelvis_rotation)
+    contact = ground_reactions_from_kinematics(model, jump)
+    force, _m = required_wrench(model, jump)
+    assert set(range(4, 8)) <= set(contact.flight_frames)
+    for k in contact.flight_frames:
+        np.testing.assert_allclose(contact.residual_force[k], force[k], atol=1e-9)
+    grounded = [k for k in range(12) if k not in contact.flight_frames]
+    assert grounded and np.abs(contact.residual_force[grounded]).max() < 1e-9 * model.weight
+
+
+def test_feet_that_never_touch_raise_a_teaching_error(model):
+    motion = _static(model, lift=1.0)
+    with pytest.raises(NoContactError, match=r"30 mm of the floor .*metres, y-up") as err:
+        ground_reactions_from_kinematics(model, motion, floor_height=0.0)
+    assert isinstance(err.value, MskError)
+    fast = _static(model, speed=5.0)  # sinking at 5 m/s: no point is ever planted
+    fast = Motion(fast.time, fast.coordinate_names, fast.coordinates,
+                  motion.pelvis_position - 5.0 * fast.time[:, None] * np.array([0.0, 0.0, 1.0]), fast.pelvis_rotation)
+    with pytest.raises(NoContactError, match="slower than 0.6 m/s"):
+        ground_reactions_from_kinematics(model, fast)
+
+
+def test_treadmill_belt_speed_is_the_floor_speed(model):
+    """The whole body carried at a constant 1.2 m/s (a treadmill seen from the belt) is in contact like at rest."""
+    contact = ground_reactions_from_kinematics(model, _static(model, speed=1.2))
+    assert contact.in_contact.all()
+
+
+def test_unknown_side_and_body_list_the_valid_names(model):
+    with pytest.raises(UnknownNameError, match="'r', 'l'|l, r"):
+        foot_candidate(model, "x")
+    bad = ContactCandidate("seat", "chair", ("femur_r",), np.zeros((1, 3)))
+    with pytest.raises(UnknownNameError, match="chair"):
+        ground_reactions_from_kinematics(model, _static(model), contacts=(bad,))
+    with pytest.raises(ValueError, match="points"):
+        ContactCandidate("foot", "calcn_r", ("calcn_r", "calcn_r"), np.zeros((1, 3)))
+
+
+def test_measured_trial_balances_over_double_support(model, reference_dir):
+    """A few frames of the shared walking trial around a heel strike (double support): exact balance."""
+    import warnings
+
+    from msk.io.convert import load_opensim_motion
+
+    folder = reference_dir / "subject01_walk"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        motion = load_opensim_motion(folder / "subject01_walk1_rajagopal_generic_ik.mot", time_range=(0.55, 0.85))
+    contact = ground_reactions_from_kinematics(model, motion)
+    assert contact.in_contact.all(axis=1).any()  # double support is in the window
+    assert np.abs(contact.residual_force).max() < 1e-9 * model.weight
+    assert np.abs(contact.residual_moment).max() < 1e-9 * model.weight
