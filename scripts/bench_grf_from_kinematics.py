@@ -1,0 +1,153 @@
+"""Benchmark: ground reactions predicted from kinematics alone vs the force plates of the two shared walking trials.
+
+Per trial and foot: RMS error of the vertical force and of the fore-aft (AP) and sideways (ML) shear in %BW over
+the whole trial, RMS centre-of-pressure error [mm] in single support (measured: that foot > 20 N, the other
+< 20 N), the contact-detection disagreement with the plates (frames), and the right-hip contact-force peak of
+``msk.simulate`` with the measured plates vs with the predicted reactions. The "total" line is the floor of any
+sharing rule: the whole-body wrench the kinematics need vs the plates' sum.
+Targets (issue 11 item 4): vertical force within 10 %BW RMS per foot, CoP within 30 mm RMS in single support,
+hip peak within 15 % of the run with measured plates.
+
+Trials (../shared/reference, never copied into the project):
+* subject01_walk: ``subject01_walk1_rajagopal_generic_ik.mot`` + ``subject01_walk1_grf.mot/.xml``, 72.6 kg
+  (the model is scaled in mass only: the IK is on the unscaled Rajagopal model). A treadmill trial (the stance
+  foot moves backward at ~1.13 m/s), which the floor-velocity detection handles.
+* moco_walk: ``coordinates.sto`` (read here with numpy: the project's reader refuses its header) +
+  ``grf_walk.mot/.xml``, 85.27 kg (``SubjectScale(mass_kg=85.27)``), 1 kHz kinematics used at 100 Hz.
+
+    python scripts/bench_grf_from_kinematics.py [--trial subject01_walk|moco_walk] [--no-hip]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+REFERENCE = Path(__file__).resolve().parents[2] / "shared" / "reference"
+THRESHOLD_N = 20.0  # [N] measured foot loaded (the plates' usual contact threshold, msk.signal.CONTACT_THRESHOLD_N)
+
+
+def load_subject01():
+    from msk.io.convert import MotionWarning, load_opensim_motion
+
+    folder = REFERENCE / "subject01_walk"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", MotionWarning)  # lumbar / arm columns MyoLeg lacks
+        motion = load_opensim_motion(folder / "subject01_walk1_rajagopal_generic_ik.mot",
+                                     folder / "subject01_walk1_grf.mot", folder / "subject01_walk1_grf.xml")
+    return motion, 72.6
+
+
+def load_moco(step: int = 10):
+    """moco_walk with numpy: header skipped to ``endheader``, ``/jointset/J/C/value`` -> C, ``/speed`` and
+    ``knee_angle_*_beta`` columns dropped (radians), then the project's own OpenSim -> world conversion."""
+    from msk.io.convert import MotionWarning, motion_from_opensim
+    from msk.io.external_loads import read_external_loads
+    from msk.io.opensim import OpenSimTable, read_opensim_table
+
+    folder = REFERENCE / "moco_walk"
+    lines = (folder / "coordinates.sto").read_text().splitlines()
+    end = next(i for i, line in enumerate(lines) if line.strip() == "endheader")
+    labels = lines[end + 1].split("\t")
+    data = np.loadtxt(lines[end + 2:])
+    keep, names = [], []
+    for i, label in enumerate(labels[1:], 1):
+        parts = label.strip("/").split("/")
+        if parts[-1] != "value" or parts[-2].endswith("_beta"):
+            continue
+        keep.append(i)
+        names.append(parts[-2])
+    table = OpenSimTable(data[:, 0], tuple(names), data[:, keep], False, name="moco_walk")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", MotionWarning)
+        motion = motion_from_opensim(table, read_opensim_table(folder / "grf_walk.mot"),
+                                     read_external_loads(folder / "grf_walk.xml"), name="moco_walk")
+    return motion.select(slice(None, None, step)), 85.27
+
+
+TRIALS = {"subject01_walk": load_subject01, "moco_walk": load_moco}
+
+
+def _rms(x, axis=0):
+    return np.sqrt(np.mean(np.square(x), axis=axis))
+
+
+def compare(model, motion, *, hip: bool = True, stream=sys.stdout) -> dict:
+    """Print and return the figures of the module docstring for one trial with measured ground reactions."""
+    from msk.motion import Motion
+    from msk.motions.grf import required_wrench
+    from msk.motions.grf_from_kinematics import ground_reactions_from_kinematics
+
+    w = model.weight
+    contact = ground_reactions_from_kinematics(model, motion)
+    measured = {g.body: g for g in motion.ground_reactions}
+    force, _moment = required_wrench(model, motion)
+    plates = sum(g.force for g in motion.ground_reactions)
+    fwd = motion.pelvis_rotation[:, :, 0].copy()
+    fwd[:, 2] = 0.0
+    fwd /= np.linalg.norm(fwd, axis=1, keepdims=True)
+    up = np.array([0.0, 0.0, 1.0])
+    side = np.cross(up, fwd)  # to the left
+
+    def parts(f):
+        return np.einsum("ni,ni->n", f, fwd), np.einsum("ni,ni->n", f, side), f[:, 2]
+
+    out = {"trial": motion.name, "frames": motion.n_frames, "floor_height_m": contact.floor_height,
+           "max_residual_force_n": float(np.abs(contact.residual_force).max())}
+    ap, ml, vz = (100 * _rms(a) / w for a in parts(force - plates))
+    stream.write(f"\n{motion.name}: {motion.n_frames} frames {motion.time[0]:.2f}-{motion.time[-1]:.2f} s, BW {w:.1f} N,"
+                 f" floor at z = {1e3 * contact.floor_height:.1f} mm, max residual {out['max_residual_force_n']:.1e} N"
+                 f", flight frames {len(contact.flight_frames)}\n")
+    stream.write(f"  total wrench (kinematics vs plates): vertical {vz:.1f}, AP {ap:.1f}, ML {ml:.1f} %BW RMS\n")
+    loaded = {g.body: g.force[:, 2] > THRESHOLD_N for g in motion.ground_reactions}
+    for i, pred in enumerate(contact.ground_reactions):
+        meas = measured[pred.body]
+        other = [b for b in loaded if b != pred.body]
+        single = loaded[pred.body] & ~np.any([loaded[b] for b in other], axis=0)
+        ap, ml, vz = (100 * _rms(a) / w for a in parts(pred.force - meas.force))
+        cop = 1e3 * _rms(np.linalg.norm((pred.point - meas.point)[single][:, :2], axis=1))
+        miss = int((contact.in_contact[:, i] != loaded[pred.body]).sum())
+        out[pred.body] = {"vertical_bw_pct": vz, "ap_bw_pct": ap, "ml_bw_pct": ml, "cop_single_mm": cop,
+                          "single_frames": int(single.sum()), "detection_mismatch_frames": miss}
+        stream.write(f"  {pred.body}: vertical {vz:5.1f} %BW  AP {ap:4.1f} %BW  ML {ml:4.1f} %BW RMS;  CoP "
+                     f"{cop:5.0f} mm RMS over {int(single.sum())} single-support frames;  contact detection differs "
+                     f"from the plates in {miss} frames\n")
+    if hip:
+        from msk.pipeline import simulate
+
+        predicted = Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
+                           motion.pelvis_rotation, contact.ground_reactions, motion.name, motion.source)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            peak_m = float(np.nanmax(simulate(motion, model=model).hip.magnitude_bw))
+            peak_p = float(np.nanmax(simulate(predicted, model=model).hip.magnitude_bw))
+        out["hip_peak_measured_bw_pct"], out["hip_peak_predicted_bw_pct"] = peak_m, peak_p
+        out["hip_peak_difference_pct"] = 100 * (peak_p - peak_m) / peak_m
+        stream.write(f"  right-hip contact peak: {peak_m:.0f} %BW with plates, {peak_p:.0f} %BW with predicted "
+                     f"reactions ({out['hip_peak_difference_pct']:+.1f} %)\n")
+    return out
+
+
+def main(argv=None, *, stream=sys.stdout) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--trial", choices=tuple(TRIALS), action="append", help="default: both")
+    parser.add_argument("--no-hip", action="store_true", help="skip the two msk.simulate runs per trial")
+    args = parser.parse_args(argv)
+    if not REFERENCE.is_dir():
+        stream.write(f"shared reference data not found under {REFERENCE}\n")
+        return 1
+    from msk.model import SubjectScale, build_model
+
+    for name in args.trial or tuple(TRIALS):
+        motion, mass = TRIALS[name]()
+        model = build_model(scale=SubjectScale(mass_kg=mass))
+        compare(model, motion, hip=not args.no_hip, stream=stream)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
