@@ -8,6 +8,7 @@ __all__ = [
     "UnknownNameError",
     "UnknownCoordinateError",
     "InfeasibleFrameError",
+    "NoContactError",
     "OutputExistsError",
 ]
 
@@ -63,6 +64,11 @@ class InfeasibleFrameError(MskError):
     def __init__(self, frames: list[int], detail: str = "") -> None:
         super().__init__(f"static optimisation failed on frames {frames}" + (f": {detail}" if detail else ""))
         self.frames = list(frames)
+
+
+class NoContactError(MskError):
+    """Ground reactions cannot be predicted from kinematics: no contact candidate (foot, seat) touches its
+    supporting surface in any frame; the message gives the thresholds and the closest approach."""
 
 
 class OutputExistsError(MskError):

@@ -99,7 +99,8 @@ def compare(model, motion, *, hip: bool = True, stream=sys.stdout) -> dict:
     out = {"trial": motion.name, "frames": motion.n_frames, "floor_height_m": contact.floor_height,
            "max_residual_force_n": float(np.abs(contact.residual_force).max())}
     ap, ml, vz = (100 * _rms(a) / w for a in parts(force - plates))
-    stream.write(f"\n{motion.name}: {motion.n_frames} frames {motion.time[0]:.2f}-{motion.time[-1]:.2f} s, BW {w:.1f} N,"
+    stream.write(f"\n{motion.name}: {motion.n_frames} frames {motion.time[0]:.2f}-{motion.time[-1]:.2f} s, "
+                 f"BW {w:.1f} N,"
                  f" floor at z = {1e3 * contact.floor_height:.1f} mm, max residual {out['max_residual_force_n']:.1e} N"
                  f", flight frames {len(contact.flight_frames)}\n")
     stream.write(f"  total wrench (kinematics vs plates): vertical {vz:.1f}, AP {ap:.1f}, ML {ml:.1f} %BW RMS\n")

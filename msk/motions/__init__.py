@@ -8,6 +8,8 @@
 
 Ground reactions come from the model's whole-body dynamics (:mod:`msk.motions.grf`), so the residual wrench of
 inverse dynamics is round-off by construction. Walking strides are solved once per model and cached.
+:mod:`msk.motions.grf_from_kinematics` does the same for any motion (a measured one without force plates):
+contacts detected from the kinematics, the wrench shared over them.
 """
 
 from __future__ import annotations
@@ -16,8 +18,15 @@ import numpy as np
 
 from ..errors import UnknownNameError
 from ..motion import Motion
+from .grf_from_kinematics import (
+    ContactCandidate,
+    GroundContact,
+    ground_reactions_from_kinematics,
+    with_kinematic_ground_reactions,
+)
 
-__all__ = ["BUILTIN_MOTIONS", "builtin_motion"]
+__all__ = ["BUILTIN_MOTIONS", "builtin_motion", "ContactCandidate", "GroundContact",
+           "ground_reactions_from_kinematics", "with_kinematic_ground_reactions"]
 
 BUILTIN_MOTIONS = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
 

@@ -14,11 +14,20 @@ Contact detection
 Each :class:`ContactCandidate` is a body the reaction is applied to (``calcn_r`` for a foot, as force plates
 are applied) and a few points fixed on the bodies that touch (foot: both sides of the heel, both sides of the
 ball under the metatarsal heads, on ``calcn``, and the toe tip on ``toes``). A point is *in contact* in a frame
-when it is within ``height`` of its supporting level and slower than ``speed``; the candidate is in contact when
-any of its points is. The floor level is *detected*: the lowest height of any floor-candidate point over the
-trial, so a motion whose floor is not at z = 0 (offset pelvis height, unscaled model) works unchanged. A
-candidate with a fixed ``level`` (a seat at its height) is measured from that level instead.
-Defaults :data:`CONTACT_HEIGHT` and :data:`CONTACT_SPEED` are documented beside them.
+when it is within ``height`` of its supporting level and moves slower than ``speed`` relative to it; the
+candidate is in contact when any of its points is. Defaults :data:`CONTACT_HEIGHT` and :data:`CONTACT_SPEED`
+(their grounds are written beside them). Both are relative to a *detected* floor, so offsets do not matter:
+
+* floor velocity: the median over the frames of the horizontal velocity of the lowest floor-candidate point
+  (zero over ground; the belt velocity on a treadmill, where the stance foot moves backward with the belt);
+* floor height: the median height of that lowest point over the frames where it is planted (slower than
+  ``speed`` relative to the floor). Not the lowest height ever reached: a model foot dips below its stance
+  height at heel strike and push-off (marker-fit foot pitch, a toe tip while the mtp joint is held at its
+  default), by 20-40 mm on the shared trials, which would put the whole stance above a 30 mm threshold.
+  Without any planted frame the lowest height is used.
+
+A candidate with a fixed ``level`` (a seat at its height, under the thighs or the pelvis) is measured from that
+level and is at rest (no belt).
 
 Sharing rule
 ------------
@@ -64,7 +73,7 @@ import numpy as np
 from scipy.optimize import nnls
 
 from ..dynamics.kinematics import states_from_motion
-from ..errors import MskError, UnknownNameError
+from ..errors import NoContactError, UnknownNameError
 from ..model import ROOT_BODY
 from ..motion import GroundReaction, Motion
 from .grf import dynamic_cop
@@ -85,10 +94,6 @@ CONTACT_SPEED = 0.6
 MIN_VERTICAL_FRACTION = 0.05
 _LEVER_WEIGHT = 100.0  # weight of the equality rows of the sharing problem (unit: shares, and metres / _LEVER)
 _LEVER = 0.1  # [m] length scale of the moment rows
-
-
-class NoContactError(MskError):
-    """The motion never touches the ground, so no ground reaction can be predicted."""
 
 
 @dataclass(frozen=True)
@@ -238,7 +243,7 @@ def detect_contacts(time: np.ndarray, points: np.ndarray, candidates, floor: flo
     """Point contact flags (n, P) of world points ``points`` [m] (n, P, 3) at ``time`` [s], the floor height [m]
     and the floor velocity [m/s] (3,).
 
-    floor: world height of the floor; ``None``: detected (module docstring, *Contact detection*).
+    floor: [m] world height of the floor; ``None``: detected (module docstring, *Contact detection*).
     """
     owner = np.concatenate([np.full(len(c.point_bodies), i) for i, c in enumerate(candidates)])
     on_floor = np.array([candidates[i].level is None for i in owner])

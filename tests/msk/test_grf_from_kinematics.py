@@ -5,12 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from msk.errors import MskError, UnknownNameError
+from msk.errors import MskError, NoContactError, UnknownNameError
 from msk.motion import Motion
 from msk.motions.grf import required_wrench
 from msk.motions.grf_from_kinematics import (
     ContactCandidate,
-    NoContactError,
     foot_candidate,
     ground_reactions_from_kinematics,
     with_kinematic_ground_reactions,
