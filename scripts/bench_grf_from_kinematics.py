@@ -15,6 +15,14 @@ Trials (../shared/reference, never copied into the project):
 * moco_walk: ``coordinates.sto`` (read here with numpy: the project's reader refuses its header) +
   ``grf_walk.mot/.xml``, 85.27 kg (``SubjectScale(mass_kg=85.27)``), 1 kHz kinematics used at 100 Hz.
 
+The peak is also given without the first and last ``END_TRIM_S`` of the trial, where the spline derivatives of
+the kinematics (not-a-knot ends) spoil the accelerations, and so the predicted reactions, of both runs alike.
+
+Diagnostic (not a prediction): MyoLeg's upper body (sacrum, lumbar vertebrae, torso, head: ~36-42 kg here) is
+rigid with the pelvis, so it tilts with the measured pelvic list and rotation, which a real trunk compensates at
+the lumbar joint. The "upright trunk" line recomputes the single-support CoP error with that mass carried
+upright over the pelvis origin instead (its lateral / fore-aft sway removed), to size this model limitation.
+
     python scripts/bench_grf_from_kinematics.py [--trial subject01_walk|moco_walk] [--no-hip]
 """
 
@@ -28,6 +36,8 @@ from pathlib import Path
 import numpy as np
 
 REFERENCE = Path(__file__).resolve().parents[2] / "shared" / "reference"
+END_TRIM_S = 0.1  # [s] trial ends left out of the second hip peak
+UPPER_BODY = ("sacrum", "lumbar5", "lumbar4", "lumbar3", "lumbar2", "lumbar1", "torso", "head")
 THRESHOLD_N = 20.0  # [N] measured foot loaded (the plates' usual contact threshold, msk.signal.CONTACT_THRESHOLD_N)
 
 
@@ -76,6 +86,36 @@ def _rms(x, axis=0):
     return np.sqrt(np.mean(np.square(x), axis=axis))
 
 
+def upright_trunk_correction(model, motion):
+    """Change of the required wrench (force [N], moment about the origin [N m], (n, 3) each) if MyoLeg's upper body
+    stayed upright over the pelvis origin (same mean offset) instead of tilting with the pelvis (diagnostic)."""
+    import mujoco
+
+    from msk.dynamics.kinematics import states_from_motion
+
+    m = model.model
+    d = mujoco.MjData(m)
+    states = states_from_motion(model, motion)
+    ids = [model.body_id(b) for b in UPPER_BODY]
+    mass = m.body_mass[ids]
+    pelvis = model.body_id("pelvis")
+    actual, upright = np.empty((motion.n_frames, 3)), np.empty((motion.n_frames, 3))
+    for k in range(motion.n_frames):
+        d.qpos[:] = states.qpos[k]
+        mujoco.mj_kinematics(m, d)
+        actual[k] = mass @ d.xipos[ids] / mass.sum()
+        upright[k] = d.xpos[pelvis] + [0.0, 0.0, np.linalg.norm(actual[k] - d.xpos[pelvis])]
+    upright[:, :2] += (actual[:, :2] - upright[:, :2]).mean(axis=0)
+
+    def acc(x):
+        return np.gradient(np.gradient(x, motion.time, axis=0), motion.time, axis=0)
+
+    g = np.array([0.0, 0.0, 9.81])
+    a_up, a_act = acc(upright), acc(actual)
+    dm = mass.sum() * (np.cross(upright, a_up + g) - np.cross(actual, a_act + g))
+    return mass.sum() * (a_up - a_act), dm
+
+
 def compare(model, motion, *, hip: bool = True, stream=sys.stdout) -> dict:
     """Print and return the figures of the module docstring for one trial with measured ground reactions."""
     from msk.motion import Motion
@@ -117,6 +157,19 @@ def compare(model, motion, *, hip: bool = True, stream=sys.stdout) -> dict:
         stream.write(f"  {pred.body}: vertical {vz:5.1f} %BW  AP {ap:4.1f} %BW  ML {ml:4.1f} %BW RMS;  CoP "
                      f"{cop:5.0f} mm RMS over {int(single.sum())} single-support frames;  contact detection differs "
                      f"from the plates in {miss} frames\n")
+    from msk.motions.grf import dynamic_cop
+
+    d_force, d_moment = upright_trunk_correction(model, motion)
+    p_upright, _ = dynamic_cop(force + d_force, _moment + d_moment, contact.floor_height)
+    words = []
+    for body, meas in measured.items():
+        other = [b for b in loaded if b != body]
+        single = loaded[body] & ~np.any([loaded[b] for b in other], axis=0)
+        err = 1e3 * _rms(np.linalg.norm((p_upright - meas.point)[single][:, :2], axis=1))
+        out[body]["cop_single_upright_trunk_mm"] = err
+        words.append(f"{body} {err:.0f} mm")
+    stream.write(f"  diagnostic, single-support CoP RMS with the upper body upright over the pelvis: "
+                 f"{', '.join(words)}\n")
     if hip:
         from msk.pipeline import simulate
 
@@ -124,12 +177,19 @@ def compare(model, motion, *, hip: bool = True, stream=sys.stdout) -> dict:
                            motion.pelvis_rotation, contact.ground_reactions, motion.name, motion.source)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            peak_m = float(np.nanmax(simulate(motion, model=model).hip.magnitude_bw))
-            peak_p = float(np.nanmax(simulate(predicted, model=model).hip.magnitude_bw))
-        out["hip_peak_measured_bw_pct"], out["hip_peak_predicted_bw_pct"] = peak_m, peak_p
-        out["hip_peak_difference_pct"] = 100 * (peak_p - peak_m) / peak_m
-        stream.write(f"  right-hip contact peak: {peak_m:.0f} %BW with plates, {peak_p:.0f} %BW with predicted "
-                     f"reactions ({out['hip_peak_difference_pct']:+.1f} %)\n")
+            hip_m = simulate(motion, model=model).hip.magnitude_bw
+            hip_p = simulate(predicted, model=model).hip.magnitude_bw
+        inner = (motion.time >= motion.time[0] + END_TRIM_S) & (motion.time <= motion.time[-1] - END_TRIM_S)
+        for label, sel in (("", slice(None)), ("_trimmed", inner)):
+            peak_m, peak_p = float(np.nanmax(hip_m[sel])), float(np.nanmax(hip_p[sel]))
+            out[f"hip_peak{label}_measured_bw_pct"], out[f"hip_peak{label}_predicted_bw_pct"] = peak_m, peak_p
+            out[f"hip_peak{label}_difference_pct"] = 100 * (peak_p - peak_m) / peak_m
+            what = "whole trial" if not label else f"without the first / last {END_TRIM_S:g} s"
+            stream.write(f"  right-hip contact peak ({what}): {peak_m:.0f} %BW with plates, {peak_p:.0f} %BW with "
+                         f"predicted reactions ({out[f'hip_peak{label}_difference_pct']:+.1f} %)\n")
+        rms = float(np.sqrt(np.nanmean((hip_p - hip_m)[inner] ** 2)))
+        out["hip_rms_difference_bw_pct"] = rms
+        stream.write(f"  right-hip contact force, RMS difference (trimmed): {rms:.0f} %BW\n")
     return out
 
 

@@ -82,14 +82,16 @@ __all__ = ["ContactCandidate", "GroundContact", "NoContactError", "foot_candidat
            "detect_contacts", "ground_reactions_from_kinematics", "with_kinematic_ground_reactions",
            "CONTACT_HEIGHT", "CONTACT_SPEED", "MIN_VERTICAL_FRACTION"]
 
-#: [m] a point is in contact within this height of its level. Sole points of MyoLeg sit 0-15 mm above the
-#: detected floor while loaded on the shared walking trials (foot-mesh vs marker-fit mismatch); 30 mm keeps that
-#: margin and still rejects a swinging foot (toe clearance ~ 15-20 mm above its stance height happens only at
-#: speed, see :data:`CONTACT_SPEED`).
+#: [m] a point is in contact within this height of its level. Loaded sole points of MyoLeg sit within ~25 mm of
+#: the detected floor on the shared walking trials (a loading heel of the unscaled model on subject01 23 mm above
+#: its toe tip); a swinging foot comes within 10-35 mm at its lowest, so :data:`CONTACT_SPEED` must separate those.
 CONTACT_HEIGHT = 0.03
-#: [m/s] ...and slower than this. A loaded sole point moves < ~0.3 m/s (rolling, soft-tissue and marker noise);
-#: a swinging foot moves at 1-4 m/s, a landing heel slows below 0.6 m/s within ~20 ms of touch-down.
-CONTACT_SPEED = 0.6
+#: [m/s] ...and slower than this relative to the floor. Swinging feet near the floor move at 1-4 m/s; a loaded sole
+#: point at < 0.3 m/s, except the model's toe tip and ball at push-off and a landing heel in its first ~20 ms
+#: (up to ~0.7 m/s: marker-fit foot kinematics). On the two shared trials, 0.6 -> 0.8 m/s halves the frames where
+#: detection disagrees with the plates (8/6 -> 4/3 and 7/5 -> 4/3); the vertical force error changes < 1 %BW over
+#: 0.6-1.0 m/s and 30-40 mm (scripts/bench_grf_from_kinematics.py).
+CONTACT_SPEED = 0.8
 #: frames whose required vertical force is below this fraction of body weight have no centre of pressure
 MIN_VERTICAL_FRACTION = 0.05
 _LEVER_WEIGHT = 100.0  # weight of the equality rows of the sharing problem (unit: shares, and metres / _LEVER)

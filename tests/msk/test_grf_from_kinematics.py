@@ -156,7 +156,7 @@ def test_feet_that_never_touch_raise_a_teaching_error(model):
     fast = _static(model, speed=5.0)  # sinking at 5 m/s: no point is ever planted
     fast = Motion(fast.time, fast.coordinate_names, fast.coordinates,
                   motion.pelvis_position - 5.0 * fast.time[:, None] * np.array([0.0, 0.0, 1.0]), fast.pelvis_rotation)
-    with pytest.raises(NoContactError, match="slower than 0.6 m/s"):
+    with pytest.raises(NoContactError, match="slower than 0.8 m/s"):
         ground_reactions_from_kinematics(model, fast)
 
 
