@@ -26,8 +26,8 @@ candidate is in contact when any of its points is. Defaults :data:`CONTACT_HEIGH
   default), by 20-40 mm on the shared trials, which would put the whole stance above a 30 mm threshold.
   Without any planted frame the lowest height is used.
 
-A candidate with a fixed ``level`` (a seat at its height, under the thighs or the pelvis) is measured from that
-level and is at rest (no belt).
+A candidate with a fixed ``level`` (a seat at its height: :func:`seat_candidates`, under the thighs) is measured
+from that level and is at rest (no belt); its centre of pressure lies on that level.
 
 Sharing rule
 ------------
@@ -78,9 +78,9 @@ from ..model import ROOT_BODY
 from ..motion import GroundReaction, Motion
 from .grf import dynamic_cop
 
-__all__ = ["ContactCandidate", "GroundContact", "NoContactError", "foot_candidate", "default_candidates",
+__all__ = ["ContactCandidate", "GroundContact", "foot_candidate", "seat_candidates", "default_candidates",
            "detect_contacts", "ground_reactions_from_kinematics", "with_kinematic_ground_reactions",
-           "CONTACT_HEIGHT", "CONTACT_SPEED", "MIN_VERTICAL_FRACTION"]
+           "CONTACT_HEIGHT", "CONTACT_SPEED", "MIN_VERTICAL_FRACTION", "THIGH_DEPTH"]
 
 #: [m] a point is in contact within this height of its level. Loaded sole points of MyoLeg sit within ~25 mm of
 #: the detected floor on the shared walking trials (a loading heel of the unscaled model on subject01 23 mm above
@@ -94,6 +94,9 @@ CONTACT_HEIGHT = 0.03
 CONTACT_SPEED = 0.8
 #: frames whose required vertical force is below this fraction of body weight have no centre of pressure
 MIN_VERTICAL_FRACTION = 0.05
+#: [m] depth of the thigh's soft tissue behind the femur's shaft axis (seat contact points; ~7 cm at mid-thigh in
+#: adults, an estimate: the bone models carry no skin)
+THIGH_DEPTH = 0.07
 _LEVER_WEIGHT = 100.0  # weight of the equality rows of the sharing problem (unit: shares, and metres / _LEVER)
 _LEVER = 0.1  # [m] length scale of the moment rows
 
@@ -158,6 +161,20 @@ class GroundContact:
             a.setflags(write=False)
             object.__setattr__(self, name, a)
 
+    def applied_to(self, motion: Motion) -> Motion:
+        """``motion`` with its ground reactions replaced by these."""
+        return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
+                      motion.pelvis_rotation, self.ground_reactions, motion.name, motion.source, motion.cycle_percent)
+
+    def summary(self) -> dict:
+        """Plain values for a run summary (JSON-ready): floor, contact fraction per candidate, special frames."""
+        return {"ground_reactions": "predicted from kinematics", "floor_height_m": self.floor_height,
+                "contact_fraction": {c: float(self.in_contact[:, i].mean()) for i, c in enumerate(self.candidates)},
+                "flight_frames": list(self.flight_frames), "unloaded_frames": list(self.unloaded_frames),
+                "max_residual_force_n_in_contact": float(np.abs(np.delete(self.residual_force,
+                                                                          list(self.flight_frames), 0)).max(
+                                                                              initial=0.0))}
+
 
 def _mesh_points(model, bodies: tuple[int, ...], frame: int) -> np.ndarray:
     """[m] vertices of the meshes on ``bodies``, in the frame of body ``frame``, at qpos0."""
@@ -207,6 +224,25 @@ def foot_candidate(model, side: str, **rule) -> ContactCandidate:
                        [mtp_x, line, ball[0]], [mtp_x, line, ball[1]], tip_in_toes])
     bodies = (f"calcn_{side}",) * 4 + (f"toes_{side}",)
     return ContactCandidate(f"foot_{side}", f"calcn_{side}", bodies, points, **rule)
+
+
+def seat_candidates(model, level: float, **rule) -> tuple[ContactCandidate, ...]:
+    """A seat at world height ``level`` [m] under both thighs: one candidate per femur, applied to it.
+
+    Points: the back of the thigh, :data:`THIGH_DEPTH` behind the femur's shaft axis at 30, 50 and 70 % of its
+    length (hip to knee), in the femur frame (x anterior, y along the shaft). rule: ``height``, ``speed``.
+    """
+    out = []
+    for side in ("r", "l"):
+        femur, tibia = model.body_id(f"femur_{side}"), model.body_id(f"tibia_{side}")
+        knee = np.array(model.model.body_pos[tibia])  # knee in the femur frame
+        axis = knee / np.linalg.norm(knee)
+        back = np.cross(axis, [0.0, 0.0, 1.0])
+        back = -np.sign(back[0]) * back / np.linalg.norm(back)  # posterior: -x of the femur frame
+        points = np.array([f * knee + THIGH_DEPTH * back for f in (0.3, 0.5, 0.7)])
+        name = model.model.body(femur).name
+        out.append(ContactCandidate(f"seat_{side}", name, (name,) * 3, points, level=float(level), **rule))
+    return tuple(out)
 
 
 def default_candidates(model) -> tuple[ContactCandidate, ...]:
@@ -366,6 +402,4 @@ def ground_reactions_from_kinematics(model, motion: Motion, *,
 def with_kinematic_ground_reactions(model, motion: Motion, *, contacts: tuple[ContactCandidate, ...] | None = None,
                                     filter_hz: float | None = None) -> Motion:
     """``motion`` with its ground reactions replaced by :func:`ground_reactions_from_kinematics`'s."""
-    grfs = ground_reactions_from_kinematics(model, motion, contacts=contacts, filter_hz=filter_hz).ground_reactions
-    return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
-                  motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)
+    return ground_reactions_from_kinematics(model, motion, contacts=contacts, filter_hz=filter_hz).applied_to(motion)

@@ -190,3 +190,39 @@ def test_measured_trial_balances_over_double_support(model, reference_dir):
     assert contact.in_contact.all(axis=1).any()  # double support is in the window
     assert np.abs(contact.residual_force).max() < 1e-9 * model.weight
     assert np.abs(contact.residual_moment).max() < 1e-9 * model.weight
+
+
+def test_seat_and_feet_share_a_seated_pose_exactly(model):
+    """Sitting upright (hips and knees at 90 deg), seat at the height of the thighs' contact points: the seat carries
+    the weight (the centre of mass is over or behind the seat points, so the point shares give the feet nothing),
+    every seat CoP lies on the seat, the wrenches sum to the required one."""
+    import mujoco
+
+    from msk.dynamics.kinematics import states_from_motion
+    from msk.motions.grf_from_kinematics import default_candidates, seat_candidates
+
+    seated = {f"{c}_{s}": np.pi / 2 for c in ("hip_flexion", "knee_angle") for s in ("r", "l")}
+    motion = _static(model, coords=seated)
+    d = mujoco.MjData(model.model)
+    d.qpos[:] = states_from_motion(model, motion).qpos[0]
+    mujoco.mj_kinematics(model.model, d)
+    probe = seat_candidates(model, 0.0)
+    level = min((d.xpos[model.body_id(b)] + d.xmat[model.body_id(b)].reshape(3, 3) @ p)[2]
+                for c in probe for b, p in zip(c.point_bodies, c.points))
+    hip = d.xpos[model.body_id("femur_r")][2]
+    assert hip - 0.1 < level < hip  # the back of the thigh, below the hip centre
+    contact = ground_reactions_from_kinematics(model, motion,
+                                               contacts=default_candidates(model) + seat_candidates(model, level))
+    assert contact.in_contact.all()
+    feet, seat = contact.ground_reactions[:2], contact.ground_reactions[2:]
+    w = model.weight
+    assert all(g.body.startswith("femur_") for g in seat)
+    assert sum(g.force[:, 2] for g in seat).min() > 0.9 * w
+    assert min(g.force[:, 2].min() for g in feet) >= 0.0
+    for g in seat:
+        np.testing.assert_allclose(g.point[:, 2], level, atol=1e-12)
+    force, moment = required_wrench(model, motion)
+    total_m = sum(np.cross(g.point, g.force) + g.torque for g in contact.ground_reactions)
+    assert np.abs(sum(g.force for g in contact.ground_reactions) - force).max() < 1e-9 * w
+    assert np.abs(total_m - moment).max() < 1e-9 * w
+    assert contact.summary()["contact_fraction"]["seat_r"] == 1.0
