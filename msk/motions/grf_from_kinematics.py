@@ -44,10 +44,20 @@ it. With the sole points of each foot only where they touch (the trailing foot o
 one on its heel), ``p*`` leaves the trailing forefoot for the leading heel during double support, so the shares
 pass continuously from one foot to the other, with the motion itself deciding when, as in the smooth transition
 assumption (Ren, Jones & Howard 2008, J Biomech 41:2750), but without its fixed decay curve and its need of an
-event-based double-support duration. When ``p*`` lies outside the support polygon of the contacting points
+event-based double-support duration (tried on the two shared trials with the detected events: a share linear in
+time does 1-2 %BW RMS better in double support, 9-13 vs 11-14 %BW, an exponential decay much worse; but a
+time rule needs both ends of every double-support run, which the ends of a trial, standing and sit-to-stand do
+not have). When ``p*`` lies outside the support polygon of the contacting points
 (kinematic noise, late detection) the equality rows are satisfied in the least-squares sense (weighted heavily)
-and the remaining mismatch is taken up by the exact assembly below. A per-point friction cone is not needed:
-the shear assigned below is proportional to each foot's load.
+and the remaining mismatch is taken up by the exact assembly below. No friction cone is imposed (it would need a
+friction coefficient the kinematics cannot give): each foot's shear-to-normal ratio is the whole body's plus at
+most (foot separation) / (CoM height), ~0.5 in walking, and largest while that foot's share is small.
+Why not a QP over per-point 3-D forces with friction cones (the other textbook choice): with the minimal squared
+forces as objective it spreads the shear evenly over the contacting points, whatever their load, so it needs the
+shear rule of the assembly below anyway, and its only extra, the cone, is the constraint we cannot calibrate.
+Seated: the same rule, over feet and seat points together, gives the feet nothing while the centre of mass lies
+over or behind the seat points (the weight of the shanks is not routed to the feet); untested against a seat
+plate (no such data here).
 
 Assembly (exact)
 ----------------
@@ -62,6 +72,14 @@ round-off in every frame with a contact. Frames where ``F_z`` is below :data:`MI
 weight (the centre of pressure is undefined) share the force by point count at the point centroids and carry the
 whole moment remainder as free torque (listed in :attr:`GroundContact.unloaded_frames`); frames with no contact
 (flight) get no reaction and keep the wrench as a residual (:attr:`GroundContact.flight_frames`).
+
+Accuracy (``scripts/bench_grf_from_kinematics.py``, the two shared walking trials against their plates)
+-----------------------------------------------------------------------------------------------------
+Vertical force 5.9-7.8 %BW RMS per foot (10-14 %BW in double support, 2-4 %BW elsewhere), shear 3-6 %BW; the
+whole-body wrench itself already differs from the plates' sum by 4-8 %BW RMS per axis. In single support the
+centre of pressure is no choice (it is the dynamic CoP) and is off by 90-150 mm RMS, mostly sideways: MyoLeg's
+upper body (~40 kg) is rigid with the pelvis, so it sways with the measured pelvic list and rotation, which a
+real trunk compensates at the lumbar joint; carried upright over the pelvis, that error halves (46-65 mm).
 """
 
 from __future__ import annotations
