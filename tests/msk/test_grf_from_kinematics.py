@@ -226,3 +226,19 @@ def test_seat_and_feet_share_a_seated_pose_exactly(model):
     assert np.abs(sum(g.force for g in contact.ground_reactions) - force).max() < 1e-9 * w
     assert np.abs(total_m - moment).max() < 1e-9 * w
     assert contact.summary()["contact_fraction"]["seat_r"] == 1.0
+
+
+def test_frames_without_vertical_load_still_balance(model):
+    """Bouncing at 5 Hz with a peak downward acceleration of 1.05 g: at the tops the required vertical force is
+    below 5 % BW (no centre of pressure); those frames are reported and balance exactly all the same."""
+    motion = _static(model, n=41)
+    omega = 2 * np.pi * 5.0
+    pos = motion.pelvis_position.copy()
+    pos[:, 2] += 1.05 * 9.81 / omega**2 * np.cos(omega * motion.time)
+    bounce = Motion(motion.time, motion.coordinate_names, motion.coordinates, pos, motion.pelvis_rotation)
+    contact = ground_reactions_from_kinematics(model, bounce)
+    force, moment = required_wrench(model, bounce)
+    assert contact.unloaded_frames and not contact.flight_frames
+    assert force[list(contact.unloaded_frames), 2].max() < 0.05 * model.weight
+    assert np.abs(contact.residual_force).max() < 1e-9 * model.weight
+    assert np.abs(contact.residual_moment).max() < 1e-9 * model.weight
