@@ -124,17 +124,30 @@ def run_hipstress(opts: HipstressOptions, *, stream: TextIO = sys.stdout) -> dic
     return {"hipstress_peak_pressure_mpa": case.peak * 1e-6, "hipstress_pole_deg": float(np.degrees(case.pole))}
 
 
-def load_motion(opts: SimulateOptions, model):
-    """The motion the options name: a built-in one (on ``model``) or the user's OpenSim files."""
+def load_motion(opts: SimulateOptions, model) -> tuple:
+    """The motion the options name, a built-in one (on ``model``) or the user's OpenSim files, and the summary
+    entries that describe where its ground reactions come from.
+
+    OpenSim coordinates keep every column the model has (the lumbar and arm columns with the whole-body model);
+    without ``--grf`` the ground reactions are predicted from the kinematics (:mod:`msk.motions.grf_from_kinematics`).
+    """
     if opts.kinematics is not None:
         from .io.convert import load_opensim_motion
 
-        return load_opensim_motion(opts.kinematics, opts.grf, opts.external_loads, in_degrees=opts.in_degrees,
-                                   time_range=opts.time_range,
-                                   unknown_coordinates="drop" if opts.ignore_unknown_coordinates else "error")
+        motion = load_opensim_motion(opts.kinematics, opts.grf, opts.external_loads, in_degrees=opts.in_degrees,
+                                     time_range=opts.time_range, model_coordinates=model.coordinate_names,
+                                     unknown_coordinates="drop" if opts.ignore_unknown_coordinates else "error")
+        if opts.grf is not None:
+            return motion, {"ground_reactions": f"measured ({opts.grf})"}
+        from .motions.grf_from_kinematics import ground_reactions_from_kinematics
+
+        contact = ground_reactions_from_kinematics(model, motion)
+        return contact.applied_to(motion), {"ground_reactions": "predicted from kinematics",
+                                            "ground_contact": contact.summary()}
     from .motions import builtin_motion
 
-    return builtin_motion(opts.motion, side=opts.side, n_frames=opts.frames, model=model)
+    motion = builtin_motion(opts.motion, side=opts.side, n_frames=opts.frames, model=model)
+    return motion, {"ground_reactions": "from the model's whole-body dynamics (built-in motion)"}
 
 
 def build_run_model(opts: SimulateOptions):
@@ -146,12 +159,13 @@ def build_run_model(opts: SimulateOptions):
                             cup_inclination_deg=opts.liner.cup_inclination_deg,
                             cup_anteversion_deg=opts.liner.cup_anteversion_deg)
     return build_model(scale=scale, implant=implant, hip_wraps=not opts.myoleg_paths,
-                       lai_glmax=not opts.rajagopal_glmax)
+                       lai_glmax=not opts.rajagopal_glmax, upper_body=opts.upper_body)
 
 
 def _model_entry(model) -> dict:
     scale = model.scale
-    return {"name": "MyoLeg (myo-sim)", "hip_wraps": model.hip_wraps, "lai2017_glmax_tendons": model.lai_glmax,
+    return {"name": "MyoLeg (myo-sim)", "upper_body": model.upper_body, "hip_wraps": model.hip_wraps,
+            "lai2017_glmax_tendons": model.lai_glmax,
             "knee_centre": "Rajagopal 2016 (tibia_r_offset)", "mass_kg": None if scale is None else scale.mass_kg,
             "height_m": None if scale is None else scale.height_m}
 
@@ -217,7 +231,7 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
     model = build_run_model(opts)
     stages["model"] = clock() - t0
     t0 = clock()
-    motion = load_motion(opts, model)
+    motion, grf_entries = load_motion(opts, model)
     stages["motion"] = clock() - t0
     t0 = clock()
     with_grf = bool(motion.ground_reactions)
@@ -236,6 +250,7 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
     summary = msk_summary(result)
     summary["notes"] = check_residuals(result, model, source=motion.source or motion.name)
     summary["source"] = motion.source or motion.name
+    summary.update(grf_entries)
     summary["model"] = _model_entry(model)
     time = result.time
     cycle = result.cycle_percent if result.cycle_percent is not None else cycle_percent(time)

@@ -65,7 +65,9 @@ def build_parser() -> argparse.ArgumentParser:
                        "contact -> replay. Give a built-in motion name or --kinematics (and --grf/--external-loads).")
     s.add_argument("motion", nargs="?", choices=BUILTIN_NAMES, help="built-in motion")
     s.add_argument("--kinematics", type=Path, help="OpenSim coordinates .mot/.sto")
-    s.add_argument("--grf", type=Path, help="OpenSim ground-reaction .mot")
+    s.add_argument("--grf", type=Path,
+                   help="OpenSim ground-reaction .mot (without it the ground reactions are predicted from the "
+                        "kinematics: whole-body dynamics shared over the feet in contact)")
     s.add_argument("--external-loads", type=Path, help="OpenSim ExternalLoads .xml naming the --grf columns")
     s.add_argument("--in-degrees", choices=("auto", "yes", "no"), default="auto",
                    help="override the file's inDegrees header (auto: header, checked against joint ranges)")
@@ -84,6 +86,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="subject height [m] (scales lengths; needs --mass)")
     s.add_argument("--myoleg-paths", action="store_true",
                    help="use MyoLeg's own muscle paths (without the restored Rajagopal hip wrap surfaces)")
+    s.add_argument("--no-upper-body", dest="upper_body", action="store_false",
+                   help="the legs-only model (MyoLeg's torso welded to the pelvis, no arms), as before the lumbar "
+                        "joint and arms were added: reproduces earlier results")
     s.add_argument("--rajagopal-glmax", action="store_true",
                    help="keep Rajagopal 2016's gluteus maximus tendon slack lengths (default: Lai et al. 2017's "
                         "longer ones, for deep hip flexion)")
@@ -157,6 +162,7 @@ def options_from_args(args: argparse.Namespace):
             time_range=None if args.time_range is None else tuple(args.time_range), start=args.start,
             end=args.end, side=args.side,
             frames=args.frames, mass=args.mass, height=args.height, myoleg_paths=args.myoleg_paths,
+            upper_body=args.upper_body,
             rajagopal_glmax=args.rajagopal_glmax, criterion=args.criterion.replace("-", "_"), hip=args.hip,
             contact=args.liner, liner=_liner_options(args),
             natural=o.NaturalHipOptions(femoral_head_radius_mm=args.femoral_head_radius_mm, ce_deg=args.ce_deg),

@@ -129,6 +129,7 @@ class SimulateOptions:
     height: float | None = None
     myoleg_paths: bool = False
     rajagopal_glmax: bool = False
+    upper_body: bool = True
     criterion: str = "activation"
     hip: str = "tha"
     contact: bool = True

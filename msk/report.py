@@ -92,6 +92,9 @@ def hip_table(result) -> tuple[list[str], np.ndarray]:
     for j, axis in enumerate("xyz"):
         cols[f"pelvis_residual_m{axis}"] = result.residual_moment[:, j]
     cols["max_abs_reserve"] = np.max(np.abs(result.reserves), axis=1)
+    sol = result.muscle_solution
+    for j, name in enumerate(sol.upper_body_names):  # ideal torque actuators of the lumbar and arm coordinates
+        cols[f"{name}_torque"] = sol.upper_body_torque[:, j]
     return list(cols), np.column_stack(list(cols.values()))
 
 
@@ -145,6 +148,9 @@ def msk_summary(result) -> dict:
         "max_reserve_nm": float(np.nanmax(np.abs(result.reserves))),
         "max_pelvis_residual_n": float(np.max(np.linalg.norm(result.residual_force, axis=1))),
         "max_pelvis_residual_nm": float(np.max(np.linalg.norm(result.residual_moment, axis=1))),
+        "upper_body_torque_range_nm": {n: [float(np.nanmin(v)), float(np.nanmax(v))] for n, v in
+                                       zip(result.muscle_solution.upper_body_names,
+                                           np.asarray(result.muscle_solution.upper_body_torque).T)},
         "so_failed_frames": [int(i) for i in result.failed_frames],
         "so_seconds_per_frame": float(result.timings.static_optimization / max(n, 1)),
         "msk_seconds": float(result.timings.total),
