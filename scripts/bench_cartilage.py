@@ -16,9 +16,7 @@ from typing import TextIO
 
 import numpy as np
 
-from contact.cartilage import build_natural_cartilage, cartilage_contact_history, load_cartilage
-from contact.hipstress import hipstress_history
-from contact.natural_hip import NaturalHip
+from contact import NaturalHip, build_natural_cartilage, cartilage_contact_history, hipstress_history, load_cartilage
 
 
 def gait_forces(n_frames: int = 201, body_weight_n: float = 750.0) -> tuple[np.ndarray, np.ndarray]:

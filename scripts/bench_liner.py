@@ -12,9 +12,7 @@ import time
 
 import numpy as np
 
-from contact.laws import LinearLaw
-from contact.liner import LinerGeometry, build_liner
-from contact.solver import solve_history
+from contact import LinearLaw, LinerGeometry, build_liner, solve_history
 
 
 def walking_like_history(n_frames: int = 201, body_weight_n: float = 750.0) -> np.ndarray:

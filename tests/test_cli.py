@@ -8,6 +8,7 @@ import json
 import numpy as np
 import pytest
 
+from contact import SolveStatus
 from msk.app import read_force_history
 from msk.cli import main
 from msk.errors import MotionFormatError
@@ -161,11 +162,11 @@ def test_natural_hip_run_reports_cartilage_and_analytic_model(tmp_path, referenc
     table = read_csv(out / "cartilage_contact.csv")
     peak = table.values[:, table.names.index("peak_pressure_mpa")]
     status = table.values[:, table.names.index("status")]
-    ok = status == 0
+    ok = status == SolveStatus.CONVERGED
     assert ok.sum() >= 0.75 * ok.size  # late stance loads the anterior rim: a few frames may find no equilibrium
     # the summary's peak is over the converged frames; the failed ones are listed, as the table marks them
     assert summary["cartilage_peak_pressure_mpa"] == pytest.approx(peak[ok].max(), rel=1e-12)
-    assert summary["cartilage_failed_frames"] == [int(i) for i in np.flatnonzero(status == 2)]
+    assert summary["cartilage_failed_frames"] == [int(i) for i in np.flatnonzero(status == SolveStatus.FAILED)]
     assert 0 < summary["cartilage_contact_area_ratio_pct_at_peak"] <= 100
     # the cartilage carried the hip force: |solved load| == |hip force| frame by frame (converged frames)
     hip = read_csv(out / "hip_contact.csv")

@@ -5,10 +5,12 @@ import pytest
 from scipy.integrate import quad
 from scipy.optimize import brentq
 
-from contact.cartilage import build_natural_cartilage, cartilage_contact_history, solve_cartilage
-from contact.hipstress import hip_stress
-from contact.laws import LinearLaw, LogLaw
-from contact.natural_hip import NaturalHip
+from contact.bearings.cartilage import cartilage_contact_history, solve_cartilage
+from contact.bearings.cartilage_model import build_natural_cartilage
+from contact.bearings.hipstress import hip_stress
+from contact.bearings.natural_hip import NaturalHip
+from contact.kernel.laws import LinearLaw, LogLaw
+from contact.kernel.series import SolveStatus
 
 R = 0.025
 H = 1.75e-3  # each layer
@@ -37,7 +39,7 @@ def test_dea_reproduces_analytic_hip_stress(beds, ce):
     push = F * np.column_stack([np.zeros(3), np.cos(tr), -np.sin(tr)])  # superior, tilted medially by theta_R
     s = solve_cartilage(model, push, law=LinearLaw(E=1e9, nu=0.43)).contact
     a = hip_stress(np.full(3, F), tr, R, np.radians(ce))
-    assert np.all(s.status == 0) and np.all(s.residual < 1e-10)
+    assert np.all(s.converged) and np.all(s.residual < 1e-10)
     pole = np.arctan2(s.displacement[:, 2], s.displacement[:, 1])  # linear springs: p ~ x.u peaks along x
     assert np.all(np.abs(pole - a.pole) <= 0.02 * np.maximum(np.abs(a.pole), np.radians(10.0)))
     assert np.allclose(s.peak_pressure, a.peak, rtol=0.02)
@@ -76,7 +78,7 @@ def test_log_law_quadrature_oracle(clearance):
     T = brentq(lambda t: _exact_sphere_force(t, law, clearance, h) - F, clearance + 1e-9, 0.9 * h + clearance,
                xtol=1e-14)
     peak = float(law.pressure(np.array([R - (R + clearance - T)]), np.array([h]))[0][0])
-    assert s.status[0] == 0
+    assert s.status[0] == SolveStatus.CONVERGED
     assert np.linalg.norm(s.displacement[0]) == pytest.approx(T, rel=2e-3)
     assert s.peak_pressure[0] == pytest.approx(peak, rel=5e-3)
     # the linearised oracle of CONTACT_PHYSICS.md (d = T cos g - c) agrees to O(T/R)
@@ -91,7 +93,7 @@ def test_force_balance_on_the_natural_hip():
     rng = np.random.default_rng(0)
     push = rng.normal(size=(4, 3)) * 150.0 + np.array([0.0, 1800.0, -300.0])
     s = solve_cartilage(model, push).contact
-    assert np.all(s.status == 0)
+    assert np.all(s.converged)
     pts, nrm = model.bed.points, model.bed.normals
     u0 = pts / np.linalg.norm(pts, axis=1)[:, None]
     obliquity = -np.einsum("ij,ij->i", u0, nrm)  # radial gap -> gap along the face normal

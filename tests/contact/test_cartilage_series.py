@@ -4,11 +4,12 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from contact.cartilage import build_natural_cartilage, solve_cartilage
+from contact.bearings.cartilage import solve_cartilage
+from contact.bearings.cartilage_model import build_natural_cartilage
+from contact.bearings.natural_hip import NaturalHip
 from contact.errors import ContactError, DegenerateLawError
-from contact.laws import LinearLaw, LogLaw, TangentStiffeningLaw, confined_modulus, literal_cartilage_law
-from contact.natural_hip import NaturalHip
-from contact.series_law import SeriesLaw, layered_law, series_energy, series_pressure, series_split
+from contact.kernel.laws import LinearLaw, LogLaw, TangentStiffeningLaw, confined_modulus, literal_cartilage_law
+from contact.kernel.series_law import SeriesLaw, layered_law, series_energy, series_pressure, series_split
 
 rng = np.random.default_rng(7)
 N = 200
@@ -86,7 +87,7 @@ def test_refusals():
 
 
 def test_named_cartilage_laws():
-    from contact.cartilage import CARTILAGE_LAW_NAMES, cartilage_law
+    from contact.bearings.cartilage import CARTILAGE_LAW_NAMES, cartilage_law
 
     d, h = np.array([0.0, 0.3e-3, 1.0e-3]), np.full(3, 3.5e-3)
     Ep = confined_modulus(10e6, 0.43)

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from contact.errors import MeshError
-from contact.heightmap import RadialHeightMap, SphereSurface
-from contact.natural_hip import fibonacci_sphere_mesh
+from contact.kernel.heightmap import RadialHeightMap, SphereSurface
+from contact.kernel.mesh import fibonacci_sphere_mesh
 
 R = 0.025
 C = np.array([0.6e-3, -0.4e-3, 0.9e-3])  # sphere centre offset from the map origin [m]

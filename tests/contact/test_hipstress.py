@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
+from contact.bearings.hipstress import hip_stress, hip_stress_case, hipstress_history, solve_pole
 from contact.errors import GeometryError, LoadError
-from contact.hipstress import hip_stress, hip_stress_case, hipstress_history, solve_pole
 
 R_HEAD = 0.025
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from contact.errors import DegenerateLawError, GeometryError
-from contact.laws import (
+from contact.kernel.laws import (
     UHMWPE_E,
     UHMWPE_NU,
     LinearLaw,

@@ -4,12 +4,12 @@ import numpy as np
 import pytest
 import trimesh
 
+from contact.bearings.liner import LinerGeometry, build_liner, import_liner, liner_contact_history
+from contact.bearings.placement import cup_axis_in_pelvis, forces_pelvis_to_liner, pelvis_from_liner
 from contact.errors import GeometryError, LoadError, MeshError
-from contact.laws import LinearLaw
-from contact.liner import LinerGeometry, build_liner, import_liner, liner_contact_history
-from contact.mesh import boundary_loops, hemisphere_mesh, orient_inward
-from contact.placement import cup_axis_in_pelvis, forces_pelvis_to_liner, pelvis_from_liner
-from contact.solver import solve_frame
+from contact.kernel.laws import LinearLaw
+from contact.kernel.mesh import boundary_loops, hemisphere_mesh, orient_inward
+from contact.kernel.solver import solve_frame
 
 LAW = LinearLaw()
 LOAD = np.array([300.0, -200.0, 2000.0])
@@ -212,8 +212,8 @@ def test_faceting_trap_projection_matters():
     ~2 um overlaps of UHMWPE at 2 kN, so springs at the raw centroids misjudge the zero-clearance peak (6 % low
     on this near-equilateral ring mesh, 25 % on the mesh CONTACT_PHYSICS.md measured; asserted > 3 %) while the
     projected springs are within 1 % of p0 = 3F/(2 pi R^2)."""
-    from contact.mesh import face_normals
-    from contact.solver import SphereGap, SpringBed
+    from contact.kernel.bed import SphereGap, SpringBed
+    from contact.kernel.mesh import face_normals
 
     liner = build_liner(LinerGeometry(radial_clearance_mm=0.0))
     bed, R = liner.bed, liner.head_radius

@@ -3,10 +3,11 @@
 import numpy as np
 import pytest
 
-from contact.cartilage import build_cartilage_from_meshes, build_natural_cartilage, load_cartilage, solve_cartilage
+from contact.bearings.cartilage import solve_cartilage
+from contact.bearings.cartilage_model import build_cartilage_from_meshes, build_natural_cartilage, load_cartilage
+from contact.bearings.natural_hip import NaturalHip
 from contact.errors import GeometryError, MeshError
-from contact.laws import LogLaw
-from contact.natural_hip import NaturalHip
+from contact.kernel.laws import LogLaw
 
 R = 0.025
 PUSH = np.array([[0.0, 1700.0, -400.0], [150.0, 1900.0, -250.0]])
@@ -106,7 +107,7 @@ def test_femoral_thickness_map_follows_the_head_rotation():
     bound = model.gap.surface.spacing**2 / 8 * 0.3e-3 * (np.radians(120) / np.sin(np.radians(120))) ** 2
     assert np.allclose(model.femoral_thickness(Rz), thick(u @ Rz), rtol=0, atol=bound)
     s = solve_cartilage(model, PUSH, rotations=np.stack([np.eye(3), Rz])).contact
-    assert np.all(s.status == 0) and np.all(s.residual < 1e-9)
+    assert np.all(s.converged) and np.all(s.residual < 1e-9)
 
 
 def test_bad_input(tmp_path):
@@ -161,7 +162,7 @@ def test_rim_flags_mark_the_outer_rim_only():
 
 
 def _ellipsoid_head(n, axes_m):
-    from contact.natural_hip import fibonacci_sphere_mesh
+    from contact.kernel.mesh import fibonacci_sphere_mesh
 
     v, f = fibonacci_sphere_mesh(n)
     return v * np.asarray(axes_m), f
@@ -187,7 +188,7 @@ def test_aspherical_head_rotation_invariance_and_jacobian():
     turned = build_cartilage_from_meshes((av, af), (ev @ Q0.T, ef), **kw)
     a = solve_cartilage(plain, PUSH).contact
     b = solve_cartilage(turned, PUSH, rotations=np.stack([Q0.T, Q0.T])).contact
-    assert np.all(a.status == 0) and np.all(b.status == 0)
+    assert np.all(a.converged) and np.all(b.converged)
     # the two maps sample the same surface on differently placed grids: agreement to the map's resolution
     assert np.allclose(b.peak_pressure, a.peak_pressure, rtol=5e-3)
     assert np.allclose(b.contact_area, a.contact_area, rtol=5e-3)
@@ -218,7 +219,7 @@ def test_left_hip_with_mirrored_force_and_rotations_equals_the_right():
     """cartilage_contact_history mirrors a left hip into the hip frame: force z -> -z and pelvis_from_femur
     conjugated by the mirror (M R M). With a femoral thickness map that is not rotation invariant the head
     rotation changes the answer, and the mirrored left input reproduces the right one exactly (1e-12)."""
-    from contact.cartilage import cartilage_contact_history
+    from contact.bearings.cartilage import cartilage_contact_history
 
     def thick(u):
         return 1.7e-3 + 0.3e-3 * (u @ np.array([0.6, 0.8, 0.0]))
@@ -234,6 +235,6 @@ def test_left_hip_with_mirrored_force_and_rotations_equals_the_right():
     assert np.abs(right.peak_pressure / neutral.peak_pressure - 1).max() > 1e-3  # the rotation matters
     M = np.diag([1.0, 1.0, -1.0])
     left = cartilage_contact_history(on_head @ M, model=model, rotations=M @ pelvis_from_femur @ M, side="l").contact
-    assert np.all(right.status == 0) and np.all(left.status == 0)
+    assert np.all(right.converged) and np.all(left.converged)
     np.testing.assert_allclose(left.pressure, right.pressure, rtol=1e-12, atol=1e-12 * right.peak_pressure.max())
     np.testing.assert_allclose(left.displacement, right.displacement, rtol=0, atol=1e-15)

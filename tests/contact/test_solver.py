@@ -12,11 +12,13 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
+from contact import solve_history
+from contact.bearings.liner import LinerGeometry, build_liner
 from contact.errors import GeometryError, LoadError
-from contact.laws import LinearLaw, LogLaw, PowerLaw, TangentStiffeningLaw, confined_modulus
-from contact.liner import LinerGeometry, build_liner
-from contact.series import SolveStatus
-from contact.solver import SphereGap, SpringBed, solve_frame, solve_history
+from contact.kernel.bed import SphereGap, SpringBed
+from contact.kernel.laws import LinearLaw, LogLaw, PowerLaw, TangentStiffeningLaw, confined_modulus
+from contact.kernel.series import SolveStatus
+from contact.kernel.solver import solve_frame
 
 F = 2000.0
 LAW = LinearLaw()
@@ -89,8 +91,8 @@ def test_cosine_law_on_an_uneven_mesh_and_the_area_weighted_mean():
     (58 % here), so the test tells the two means apart."""
     import trimesh
 
-    from contact.liner import spherical_areas
-    from contact.mesh import hemisphere_mesh, project_to_sphere
+    from contact.bearings.liner import spherical_areas
+    from contact.kernel.mesh import hemisphere_mesh, project_to_sphere
 
     R = 0.014
     v, f = hemisphere_mesh(4000)
@@ -322,7 +324,7 @@ class _PlainGap:
 def test_generic_overlap_model_path(clear10k):
     """Any OverlapModel works: the protocol-only path gives the fast path's answer (1e-9) and receives the
     per-frame rotations unchanged."""
-    from contact.solver import OverlapModel
+    from contact.kernel.bed import OverlapModel
 
     plain = _PlainGap(clear10k.gap())
     assert isinstance(plain, OverlapModel)

@@ -1,5 +1,5 @@
 """Reporting frames: Bergmann/OrthoLoad axes by their anatomical meaning, left-side mirroring, the contact point on
-the head, and the cup axis (Murray's radiographic definitions; msk.model's MJCF site and contact.placement's liner)
+the head, and the cup axis (Murray's radiographic definitions; msk.model's MJCF site and contact's liner placement)
 agreeing with each other and with the compiled model."""
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from contact.placement import cup_axis_in_pelvis as contact_cup_axis
-from contact.placement import pelvis_from_liner
+from contact import cup_axis_in_pelvis as contact_cup_axis
+from contact import pelvis_from_liner
 from msk.frames import bergmann_from_femur, head_contact_point, lateral_sign
 from msk.model import ImplantConfig, build_model
 from msk.model import cup_axis_in_pelvis as model_cup_axis

@@ -45,8 +45,7 @@ def test_hip_and_reserves():
 
 
 def test_liner_solve_recorded_and_read_back(tmp_path):
-    from contact.liner import LinerGeometry, build_liner, liner_contact_history
-    from contact.placement import pelvis_from_liner
+    from contact import LinerGeometry, build_liner, liner_contact_history, pelvis_from_liner
 
     liner = build_liner(LinerGeometry(n_faces=2000))
     series = liner_contact_history(np.array([[0.0, -2000.0, 0.0], [300.0, -2500.0, 100.0], [0.0, 0.0, 0.0]]),

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import GeometryError, MeshError
+from ..errors import GeometryError, MeshError
 
 __all__ = ["RadialHeightMap", "SphereSurface", "orthonormal_basis"]
 

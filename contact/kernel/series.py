@@ -70,7 +70,8 @@ class ContactSeries:
     """A history of FrameSolutions stacked frame-first: every array has n_frames rows.
 
     force (n_frames, 3) [N] the load solved for, in the bearing frame (pushing the head into the socket);
-    status is stored as int codes (SolveStatus values) so the object pickles as plain numpy arrays.
+    status is stored as int codes (SolveStatus values) so the object pickles as plain numpy arrays; read it with
+    ``converged``, ``failed`` or ``frames_with(SolveStatus.X)`` (bool masks), or ``statuses()``.
     bearing_area [m^2] is the contact-fraction denominator (total spring-bed area).
     """
 
@@ -107,6 +108,20 @@ class ContactSeries:
     def statuses(self) -> list[SolveStatus]:
         return [SolveStatus(int(s)) for s in self.status]
 
+    def frames_with(self, status: SolveStatus) -> np.ndarray:
+        """(n_frames,) bool mask of the frames whose solve ended with ``status``."""
+        return np.asarray(self.status) == SolveStatus(status)
+
+    @property
+    def converged(self) -> np.ndarray:
+        """(n_frames,) bool: frames at equilibrium (SolveStatus.CONVERGED)."""
+        return self.frames_with(SolveStatus.CONVERGED)
+
+    @property
+    def failed(self) -> np.ndarray:
+        """(n_frames,) bool: frames whose solve gave up (SolveStatus.FAILED; not an equilibrium)."""
+        return self.frames_with(SolveStatus.FAILED)
+
     def table(self) -> tuple[list[str], np.ndarray]:
         """Per-frame table for CSV output: (column names with units, (n_frames, n_columns) float array)."""
         cols = {
@@ -138,7 +153,7 @@ class ContactSeries:
         """Whole-history maxima (SI) over the CONVERGED frames (a FAILED frame's pressures are not an
         equilibrium): peak pressure and its frame (NaN without any), peak contact area, edge-loaded frame count;
         max_residual and failed_frames over all frames."""
-        ok = self.status == SolveStatus.CONVERGED
+        ok = self.converged
         peak = np.where(ok, self.peak_pressure, -np.inf)
         return {
             "peak_pressure": float(self.peak_pressure[ok].max(initial=0.0)),
@@ -147,7 +162,7 @@ class ContactSeries:
             "max_residual": float(self.residual.max(initial=0.0)),
             "edge_loaded_frames": float((self.edge_loading & ok).sum()),
             "converged_frames": float(ok.sum()),
-            "failed_frames": float((self.status == SolveStatus.FAILED).sum()),
+            "failed_frames": float(self.failed.sum()),
         }
 
 

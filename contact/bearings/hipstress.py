@@ -46,7 +46,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import GeometryError, LoadError
+from ..errors import GeometryError, LoadError
+from ..kernel.frames import check_forces
+from .hip_frame import CE_RANGE_DEG, pelvis_to_hip_matrix
 
 __all__ = [
     "CE_RANGE_DEG",
@@ -58,10 +60,6 @@ __all__ = [
     "frontal_resultant",
     "hipstress_history",
 ]
-
-CE_RANGE_DEG = (-30.0, 70.0)
-"""Centre-edge angles accepted [deg]: beyond these the spherical-lune model has no anatomical meaning."""
-
 
 def _check_ce(ce_rad) -> np.ndarray:
     ce = np.asarray(ce_rad, dtype=float)
@@ -286,11 +284,7 @@ def hipstress_history(
     frame (x anterior, y superior, z right); the head pushes the acetabulum with its negative. The frontal-plane
     part is used (the dropped antero-posterior fraction is in ``out_of_plane``). side: "r" or "l" (left mirrored).
     """
-    from .natural_hip import pelvis_to_hip_matrix
-
-    f = np.asarray(forces_in_pelvis_n, dtype=float)
-    if f.ndim != 2 or f.shape[1] != 3 or not np.all(np.isfinite(f)):
-        raise LoadError(f"forces_in_pelvis_n must be a finite (n_frames, 3) array [N], got shape {f.shape}")
+    f = check_forces(forces_in_pelvis_n, "forces_in_pelvis_n")
     push = -(f @ pelvis_to_hip_matrix(side).T)
     mag, incl, oop = frontal_resultant(push)
     return hip_stress(mag, incl, head_radius_m, np.radians(ce_angle_deg), body_weight_n=body_weight_n, out_of_plane=oop)

@@ -1,32 +1,21 @@
-"""Equilibrium of a rigid head pressed into a spring bed (discrete element analysis), solved in 3-D.
+"""The spring bed (the bearing surface as springs) and the overlap models of the opposing surface.
 
-Unknown: the head-centre translation x [m] (3,) in the bearing frame. Spring i has overlap d_i(x) (positive =
-compression) along its surface normal and pressure p_i = P(d_i, h_i). Equilibrium:
-
-    r(x) = F + sum_i p_i A_i (-dd_i/dx) = 0        (for a sphere -dd_i/dx = n_i at the concentric position)
-
-where F [N] is the joint force pushing the head into the socket. r is minus the gradient of the convex energy
-Pi(x) = sum_i A_i W(d_i(x)) - F.x, so Newton with the (Gauss-Newton) tangent H = sum_active k_i A_i g_i g_i^T,
-k_i = dP/dd, g_i = dd_i/dx, is a descent method; steps are accepted by backtracking on Pi. Frames are warm
-started from the previous one.
-
-The literal seed-paper variants (1-D translation along the load, overlap along the load) are in
-:mod:`contact.literal`.
+``SpringBed`` holds the springs in the bearing frame; an ``OverlapModel`` gives each spring's overlap and its
+gradient for a head-centre translation (``SphereGap``: a rigid sphere, exact ray-sphere intersection; the
+cartilage bearing has its own, :class:`contact.bearings.cartilage_gap.CartilageGap`). The solver in
+:mod:`contact.kernel.solver` takes one of each.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from .errors import GeometryError, LoadError
-from .laws import SpringLaw
-from .series import ContactSeries, FrameSolution, SolveStatus, stack_frames, summarise_frame
+from ..errors import GeometryError
 
-__all__ = ["OverlapModel", "SpringBed", "SphereGap", "solve_frame", "solve_history", "check_forces"]
+__all__ = ["OverlapModel", "SpringBed", "SphereGap"]
 
 
 @runtime_checkable
@@ -227,189 +216,3 @@ class SphereGap:
         # intersection nearest the spring point is the one that counts
         sigma = np.where(self.normals @ e <= 0.0, 1.0, -1.0)
         return np.where(hit, -sigma * b + np.sqrt(np.where(hit, disc, 0.0)), -self.radius)
-
-
-def check_forces(forces, n_frames_name="forces") -> np.ndarray:
-    """Validate a force history (n_frames, 3) [N]: shape and finiteness, naming the first bad frame."""
-    f = np.asarray(forces, dtype=float)
-    if f.ndim != 2 or f.shape[1] != 3:
-        raise LoadError(f"{n_frames_name} must have shape (n_frames, 3) [N], got {f.shape}")
-    bad = ~np.all(np.isfinite(f), axis=1)
-    if np.any(bad):
-        i = int(np.argmax(bad))
-        raise LoadError(f"{n_frames_name}: frame {i} is not finite ({f[i].tolist()}); every frame must be finite")
-    return f
-
-
-class _State:
-    __slots__ = ("x", "d", "idx", "jt", "pa", "k", "energy", "r", "rn", "strain")
-
-
-def _evaluate(bed, gap, law, force, x, rotation) -> _State:
-    st = _State()
-    fast = getattr(gap, "overlap_active_t", None)
-    if fast is not None:
-        d, idx, jt = fast(x, rotation)
-    else:
-        d, jac = gap.overlap(x, rotation)
-        idx = np.flatnonzero(d > 0.0)
-        jt = np.ascontiguousarray(jac[idx].T)
-    da, ha, aa = d[idx], bed.thickness[idx], bed.areas[idx]
-    p, k = law.pressure(da, ha)
-    st.x, st.d, st.idx, st.jt = x, d, idx, jt
-    st.pa, st.k = p * aa, k * aa
-    st.strain = float((da / ha).max(initial=0.0))
-    st.energy = float(aa @ law.energy_density(da, ha)) - float(force @ x)
-    st.r = force - st.jt @ st.pa
-    st.rn = float(np.linalg.norm(st.r))
-    return st
-
-
-def _gap_closing(bed, gap, law, force, st: _State, rotation):
-    """No spring in contact: move along the load until (linearised) first contact plus a stiffness estimate."""
-    e = force / np.linalg.norm(force)
-    d, jac = gap.overlap(st.x, rotation)
-    rate = jac @ e
-    facing = rate > 1e-12
-    if not np.any(facing):
-        return None
-    t_touch = float(np.min(-d[facing] / rate[facing]))
-    probe = 1e-3 * bed.thickness[facing]
-    _, k0 = law.pressure(probe, bed.thickness[facing])
-    stiff = float(np.sum(k0 * bed.areas[facing] * rate[facing] ** 2))
-    advance = min(float(np.linalg.norm(force)) / stiff, 0.5 * float(bed.thickness.min()))
-    return st.x + (max(t_touch, 0.0) + advance) * e
-
-
-def solve_frame(
-    bed: SpringBed,
-    gap: OverlapModel,
-    law: SpringLaw,
-    force,
-    *,
-    x0=None,
-    rotation=None,
-    tol: float = 1e-10,
-    max_iter: int = 50,
-    frame: int | None = None,
-) -> FrameSolution:
-    """Solve one frame for the 3-D head translation. force [N] (3,) on the head, pushing it into the socket.
-
-    Returns status ZERO_LOAD (zero pressures) for |F| == 0, FAILED when max_iter or the line search run out
-    (e.g. a load too far off the cup axis, with which the frictionless head slides out over the rim); a FAILED
-    frame reports the iterate with the smallest residual it visited. Raises LoadError (naming ``frame``) for a
-    non-finite force or when the overlap reaches the layer thickness (the head would pass through the layer):
-    at the solution, or where the solver stalls against the full thickness with the head still in the socket
-    (within two layer thicknesses of the concentric position).
-    """
-    where = f"frame {frame}" if frame is not None else "frame"
-    force = np.asarray(force, dtype=float).reshape(3)
-    if not np.all(np.isfinite(force)):
-        raise LoadError(f"{where}: force {force.tolist()} is not finite")
-    x = np.zeros(3) if x0 is None else np.array(x0, dtype=float).reshape(3)
-    n = bed.n_springs
-    if not np.any(force):
-        d, _ = gap.overlap(x, rotation)
-        return summarise_frame(bed, np.zeros(n), x, d, force, iterations=0, status=SolveStatus.ZERO_LOAD)
-    fmag = float(np.linalg.norm(force))
-    st = _evaluate(bed, gap, law, force, x, rotation)
-    best = st
-    hmax = float(bed.thickness.max())
-    status, it = SolveStatus.FAILED, 0
-    for it in range(1, max_iter + 1):
-        if st.rn <= tol * fmag:
-            status = SolveStatus.CONVERGED
-            it -= 1
-            break
-        if st.idx.size == 0:
-            xn = _gap_closing(bed, gap, law, force, st, rotation)
-            if xn is None:
-                break
-            st = _evaluate(bed, gap, law, force, xn, rotation)
-            continue
-        H = (st.jt * st.k) @ st.jt.T
-        H += np.eye(3) * (1e-12 * np.trace(H) + 1e-300)
-        dx = np.linalg.solve(H, st.r)
-        step = float(np.linalg.norm(dx))
-        if step > hmax:  # trust region: the head cannot travel further than a layer thickness in one step
-            dx *= hmax / step
-        slope = float(st.r @ dx)  # = -dPi/dalpha at alpha = 0, > 0
-        alpha, accepted = 1.0, False
-        for _ in range(40):
-            tr = _evaluate(bed, gap, law, force, st.x + alpha * dx, rotation)
-            noise = 1e-13 * (abs(st.energy) + fmag * np.linalg.norm(st.x) + 1e-30)
-            if tr.strain >= 1.0:  # the head would pass through the layer: infeasible, shorten the step
-                pass
-            elif (tr.energy <= st.energy - 1e-4 * alpha * slope
-                  or (abs(tr.energy - st.energy) <= noise and tr.rn < st.rn)
-                  or tr.rn <= tol * fmag):  # already balanced: energy differences are rounding here
-                accepted = True
-                break
-            alpha *= 0.5
-        if not accepted:
-            break
-        st = tr
-        if st.rn < best.rn:
-            best = st
-    else:
-        if st.rn <= tol * fmag:
-            status = SolveStatus.CONVERGED
-    if status == SolveStatus.FAILED:
-        through = st.strain > 0.9 and float(np.linalg.norm(st.x)) <= 2.0 * hmax  # else: the head left the socket
-    else:
-        through = bool(np.any(st.d >= bed.thickness))
-    if through:
-        i = int(np.argmax(st.d / bed.thickness))
-        raise LoadError(
-            f"{where}: |F| = {fmag:.6g} N pushes the head through the layer (overlap {st.d[i]:.4g} m >= "
-            f"thickness {bed.thickness[i]:.4g} m at spring {i}); reduce the load or use a thicker/stiffer layer"
-        )
-    if status == SolveStatus.FAILED:
-        st = best
-    p = np.zeros(n)
-    p[st.idx] = st.pa / bed.areas[st.idx]
-    return summarise_frame(bed, p, st.x, st.d, force, gradient_sum=-(st.jt @ st.pa), iterations=it, status=status)
-
-
-def solve_history(
-    bed: SpringBed,
-    gap: OverlapModel,
-    law: SpringLaw,
-    forces,
-    *,
-    rotations=None,
-    tol: float = 1e-10,
-    max_iter: int = 50,
-    x0=None,
-    method: str = "newton_3d",
-    progress: Callable[[int, int], None] | None = None,
-) -> ContactSeries:
-    """Solve every frame of forces [N] (n_frames, 3) (bearing frame, pushing the head in), warm-starting each.
-
-    rotations: (n_frames, 3, 3) bearing_from_head or None. progress(i, n_frames) is called after each frame.
-    method: "newton_3d" (default, this module), or the liner paper's literal variants from contact.literal:
-    "literal_1d" (overlap along the load, 1-D translation) and "normal_1d" (overlap along normals, 1-D).
-    """
-    if method in ("literal_1d", "normal_1d"):
-        from .literal import solve_history_1d
-
-        overlap = "load" if method == "literal_1d" else "normal"
-        return solve_history_1d(bed, gap, law, forces, overlap=overlap, progress=progress)
-    if method != "newton_3d":
-        raise ValueError(f"method must be 'newton_3d', 'literal_1d' or 'normal_1d', got {method!r}")
-    f = check_forces(forces)
-    if rotations is not None:
-        rotations = np.asarray(rotations, dtype=float)
-        if rotations.shape != (f.shape[0], 3, 3):
-            raise LoadError(f"rotations must have shape ({f.shape[0]}, 3, 3), got {rotations.shape}")
-    frames = []
-    x = None if x0 is None else np.asarray(x0, dtype=float)
-    for i in range(f.shape[0]):
-        rot = None if rotations is None else rotations[i]
-        sol = solve_frame(bed, gap, law, f[i], x0=x, rotation=rot, tol=tol, max_iter=max_iter, frame=i)
-        frames.append(sol)
-        if sol.status == SolveStatus.CONVERGED:
-            x = sol.displacement
-        if progress is not None:
-            progress(i, f.shape[0])
-    return stack_frames(frames, f, bed.total_area)

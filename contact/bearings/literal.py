@@ -1,6 +1,6 @@
 """The THA liner paper's literal solver, kept only to reproduce the paper and to measure its bias.
 
-Two departures from :mod:`contact.solver` (CONTACT_PHYSICS.md traps 1 and 2):
+Two departures from :mod:`contact.kernel.solver` (CONTACT_PHYSICS.md traps 1 and 2):
   * ``overlap="load"``: each spring's overlap is measured along the load direction (delta_i = N_Si + T - N_Ci),
     not along its surface normal; at zero clearance this makes the pressure uniform (peak -33 %);
   * the head moves by a scalar T along the load only, and only the load-direction component of the force
@@ -14,8 +14,9 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
-from .errors import LoadError
-from .series import ContactSeries, FrameSolution, SolveStatus, stack_frames, summarise_frame
+from ..errors import LoadError
+from ..kernel.frames import Progress, check_forces, solve_frames
+from ..kernel.series import ContactSeries, FrameSolution, SolveStatus, summarise_frame
 
 __all__ = ["solve_frame_1d", "solve_history_1d"]
 
@@ -25,9 +26,7 @@ def solve_frame_1d(bed, gap, law, force, *, overlap: str = "load", frame: int | 
     if overlap not in ("load", "normal"):
         raise ValueError(f"overlap must be 'load' or 'normal', got {overlap!r}")
     where = f"frame {frame}" if frame is not None else "frame"
-    force = np.asarray(force, dtype=float).reshape(3)
-    if not np.all(np.isfinite(force)):
-        raise LoadError(f"{where}: force {force.tolist()} is not finite")
+    force = check_forces(force, "force", single=True, frame=frame)
     n = bed.n_springs
     fmag = float(np.linalg.norm(force))
     if fmag == 0.0:
@@ -63,14 +62,9 @@ def solve_frame_1d(bed, gap, law, force, *, overlap: str = "load", frame: int | 
     return summarise_frame(bed, p, T * e, d, force, gradient_sum=f_on_head, iterations=info.iterations, status=status)
 
 
-def solve_history_1d(bed, gap, law, forces, *, overlap: str = "load", progress=None) -> ContactSeries:
+def solve_history_1d(bed, gap, law, forces, *, overlap: str = "load",
+                     progress: Progress | None = None) -> ContactSeries:
     """Every frame of forces [N] (n_frames, 3) by the literal 1-D method (no warm start needed: bracketed)."""
-    from .solver import check_forces
-
     f = check_forces(forces)
-    frames = []
-    for i in range(f.shape[0]):
-        frames.append(solve_frame_1d(bed, gap, law, f[i], overlap=overlap, frame=i))
-        if progress is not None:
-            progress(i, f.shape[0])
-    return stack_frames(frames, f, bed.total_area)
+    return solve_frames(lambda i, force, _x0: solve_frame_1d(bed, gap, law, force, overlap=overlap, frame=i),
+                        f, bed.total_area, progress=progress)

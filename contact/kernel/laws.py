@@ -17,7 +17,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from .errors import DegenerateLawError, GeometryError
+from ..errors import DegenerateLawError, GeometryError
 
 __all__ = [
     "UHMWPE_E",

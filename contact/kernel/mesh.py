@@ -1,5 +1,6 @@
 """Per-face geometry of a bearing-surface triangle mesh: areas, inward normals, spring points on the design
-sphere, thickness by ray, rim mask, sphere fit, and the import checks (winding, holes, facing).
+sphere, thickness by ray, rim mask, sphere fit, generated caps and spheres, and the import checks (winding,
+holes, facing, manifoldness).
 
 Faces are (m, 3) int vertex indices into (v, 3) float vertices [m]. "Inward" means from the bearing surface
 toward the head centre.
@@ -12,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from .errors import MeshError
+from ..errors import GeometryError, MeshError
 
 __all__ = [
     "read_surface",
@@ -26,6 +27,9 @@ __all__ = [
     "orient_inward",
     "facing_cosine",
     "thickness_by_ray",
+    "fibonacci_sphere_mesh",
+    "sphere_mesh_region",
+    "check_surface",
 ]
 
 
@@ -211,3 +215,60 @@ def read_surface(mesh_or_path, what: str, *, scale: float = 1.0) -> tuple[trimes
         raise MeshError(f"{src}: {what} vertex {int(np.argmax(bad))} is not finite ({int(bad.sum())} NaN/inf vertices)")
     m.apply_scale(scale)
     return m, src
+
+
+def fibonacci_sphere_mesh(n_points: int) -> tuple[np.ndarray, np.ndarray]:
+    """Unit-sphere triangulation of n_points near-uniform points: vertices (n,3), faces (2n-4,3) wound outward."""
+    from scipy.spatial import ConvexHull
+
+    if n_points < 12:
+        raise GeometryError(f"need at least 12 points for a sphere mesh, got {n_points}")
+    i = np.arange(n_points) + 0.5
+    z = 1.0 - 2.0 * i / n_points
+    phi = np.pi * (1.0 + 5.0**0.5) * i
+    rxy = np.sqrt(1.0 - z * z)
+    v = np.column_stack([rxy * np.cos(phi), rxy * np.sin(phi), z])
+    f = ConvexHull(v).simplices.astype(np.int64)
+    tri = v[f]
+    out = np.einsum("ij,ij->i", np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), tri.sum(axis=1)) > 0
+    f[~out] = f[~out][:, ::-1]
+    return v, f
+
+
+def sphere_mesh_region(vertices, faces, keep) -> tuple[np.ndarray, np.ndarray]:
+    """Sub-mesh of the faces where keep (n_faces,) is True, vertices compacted."""
+    f = faces[keep]
+    used, inv = np.unique(f.ravel(), return_inverse=True)
+    return vertices[used], inv.reshape(f.shape)
+
+
+def check_surface(vertices, faces, *, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Validate a triangulated surface; returns (vertices float64, faces int64, boundary-face mask).
+
+    Raises MeshError for non-finite vertices, bad indices, degenerate faces, edges shared by more than two faces
+    or inconsistent winding (a directed edge used twice).
+    """
+    v = np.asarray(vertices, dtype=float)
+    f = np.asarray(faces)
+    if v.ndim != 2 or v.shape[1] != 3 or v.shape[0] < 3 or f.ndim != 2 or f.shape[1] != 3 or f.shape[0] < 1:
+        raise MeshError(f"{name}: need vertices (n,3) and triangular faces (m,3), got {v.shape} and {f.shape}")
+    if not np.all(np.isfinite(v)):
+        raise MeshError(f"{name}: vertex {int(np.argwhere(~np.isfinite(v))[0][0])} is not finite")
+    f = f.astype(np.int64)
+    if f.min() < 0 or f.max() >= v.shape[0]:
+        raise MeshError(f"{name}: face indices must lie in [0, {v.shape[0] - 1}]")
+    tri = v[f]
+    area2 = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
+    if np.any(area2 <= 1e-14 * float(np.median(area2))):
+        raise MeshError(f"{name}: face {int(np.argmin(area2))} is degenerate (zero area)")
+    directed = np.concatenate([f[:, [0, 1]], f[:, [1, 2]], f[:, [2, 0]]])
+    _, dcount = np.unique(directed, axis=0, return_counts=True)
+    if np.any(dcount > 1):
+        raise MeshError(f"{name}: inconsistent winding (a directed edge is used by two faces); re-export the surface "
+                        "with consistently oriented triangles")
+    und = np.sort(directed, axis=1)
+    _, inv, ucount = np.unique(und, axis=0, return_inverse=True, return_counts=True)
+    if np.any(ucount > 2):
+        raise MeshError(f"{name}: non-manifold (an edge is shared by more than two faces)")
+    boundary = (ucount[inv.ravel()] == 1).reshape(3, -1).any(axis=0)
+    return v, f, boundary

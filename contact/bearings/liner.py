@@ -1,7 +1,7 @@
 """THA polyethylene liner: parametric or imported bearing surface -> SpringBed + SphereGap, and the
 convenience history solve the CLI calls.
 
-All geometry is in the liner frame (see :mod:`contact.placement`): origin at the bearing-sphere centre, +z the
+All geometry is in the liner frame (see :mod:`contact.bearings.placement`): origin at the bearing-sphere centre, +z the
 cup axis toward the dome, rim plane z = cos(edge polar angle) * R_c (z = 0 for a hemisphere).
 
 Defaults: 28 mm head, 9 mm UHMWPE liner (E = 940 MPa, nu = 0.46) in a 52 mm cup, as in the THA liner DEA paper;
@@ -16,9 +16,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import GeometryError, LoadError, MeshError
-from .laws import LinearLaw, SpringLaw
-from .mesh import (
+from ..errors import GeometryError, LoadError, MeshError
+from ..kernel.bed import SphereGap, SpringBed
+from ..kernel.frames import check_forces
+from ..kernel.laws import LinearLaw, SpringLaw
+from ..kernel.mesh import (
     boundary_loops,
     facing_cosine,
     fit_sphere,
@@ -28,9 +30,9 @@ from .mesh import (
     rim_faces,
     thickness_by_ray,
 )
+from ..kernel.series import ContactSeries
+from .methods import solve_history
 from .placement import forces_pelvis_to_liner, pelvis_from_liner
-from .series import ContactSeries
-from .solver import SphereGap, SpringBed, check_forces, solve_history
 
 __all__ = ["LinerGeometry", "Liner", "build_liner", "import_liner", "liner_contact_history", "spherical_areas"]
 

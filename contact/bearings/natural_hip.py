@@ -29,49 +29,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import GeometryError
-from .hipstress import CE_RANGE_DEG
+from ..errors import GeometryError
+from ..kernel.mesh import fibonacci_sphere_mesh, sphere_mesh_region
+from .hip_frame import CE_RANGE_DEG, pelvis_to_hip_matrix
 
-__all__ = ["NaturalHip", "pelvis_to_hip_matrix", "fibonacci_sphere_mesh", "sphere_mesh_region"]
+__all__ = ["NaturalHip", "pelvis_to_hip_matrix"]
 
 Thickness = float | Callable[[np.ndarray], np.ndarray]
-
-
-def pelvis_to_hip_matrix(side: str) -> np.ndarray:
-    """hip_from_pelvis (3,3): identity for the right hip, the z mirror for the left."""
-    if side not in ("r", "l"):
-        raise GeometryError(f"side must be 'r' or 'l', got {side!r}")
-    return np.diag([1.0, 1.0, 1.0 if side == "r" else -1.0])
 
 
 def _rot_y(v: float) -> np.ndarray:
     c, s = np.cos(v), np.sin(v)
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
-
-
-def fibonacci_sphere_mesh(n_points: int) -> tuple[np.ndarray, np.ndarray]:
-    """Unit-sphere triangulation of n_points near-uniform points: vertices (n,3), faces (2n-4,3) wound outward."""
-    from scipy.spatial import ConvexHull
-
-    if n_points < 12:
-        raise GeometryError(f"need at least 12 points for a sphere mesh, got {n_points}")
-    i = np.arange(n_points) + 0.5
-    z = 1.0 - 2.0 * i / n_points
-    phi = np.pi * (1.0 + 5.0**0.5) * i
-    rxy = np.sqrt(1.0 - z * z)
-    v = np.column_stack([rxy * np.cos(phi), rxy * np.sin(phi), z])
-    f = ConvexHull(v).simplices.astype(np.int64)
-    tri = v[f]
-    out = np.einsum("ij,ij->i", np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), tri.sum(axis=1)) > 0
-    f[~out] = f[~out][:, ::-1]
-    return v, f
-
-
-def sphere_mesh_region(vertices, faces, keep) -> tuple[np.ndarray, np.ndarray]:
-    """Sub-mesh of the faces where keep (n_faces,) is True, vertices compacted."""
-    f = faces[keep]
-    used, inv = np.unique(f.ravel(), return_inverse=True)
-    return vertices[used], inv.reshape(f.shape)
 
 
 def _thickness(t, u, name):

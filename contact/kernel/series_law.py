@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ContactError, GeometryError
+from ..errors import ContactError, GeometryError
 from .laws import LinearLaw, SpringLaw
 
 __all__ = ["series_split", "series_pressure", "series_energy", "SeriesLaw", "layered_law"]

@@ -18,7 +18,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .errors import GeometryError, LoadError
+from ..errors import GeometryError
+from ..kernel.frames import check_forces
 
 __all__ = ["cup_axis_in_pelvis", "pelvis_from_liner", "forces_pelvis_to_liner"]
 
@@ -55,7 +56,5 @@ def pelvis_from_liner(inclination_deg: float = 40.0, anteversion_deg: float = 15
 
 def forces_pelvis_to_liner(forces_in_pelvis: np.ndarray, pelvis_from_liner_rot: np.ndarray) -> np.ndarray:
     """Rotate force vectors [N] (n_frames, 3) from the pelvis frame into the liner frame."""
-    f = np.asarray(forces_in_pelvis, dtype=float)
-    if f.ndim != 2 or f.shape[1] != 3:
-        raise LoadError(f"forces must have shape (n_frames, 3) [N], got {f.shape}")
+    f = check_forces(forces_in_pelvis, "forces_in_pelvis")
     return f @ np.asarray(pelvis_from_liner_rot, dtype=float)  # row-wise liner_from_pelvis @ f
