@@ -18,7 +18,7 @@ import numpy as np
 from ..errors import GeometryError, MeshError
 from ..kernel.bed import SpringBed
 from ..kernel.heightmap import RadialHeightMap, SphereSurface
-from ..kernel.mesh import check_surface, read_surface
+from ..kernel.mesh import check_surface, fit_sphere, read_surface
 from .cartilage_gap import CartilageGap
 from .natural_hip import NaturalHip
 
@@ -206,10 +206,7 @@ def load_cartilage(acetabular_path, femoral_path, *, units: str, head_centre=Non
     zero = np.zeros(3)
     fem = _read_mesh(femoral_path, sc, hip_from_file, zero, "femoral surface")
     if head_centre is None:
-        v = fem[0]
-        A = np.column_stack([2 * v, np.ones(len(v))])
-        sol = np.linalg.lstsq(A, (v * v).sum(axis=1), rcond=None)[0]
-        c = sol[:3]
+        c, _, _ = fit_sphere(fem[0])
     else:
         c = np.asarray(head_centre, dtype=float).reshape(3)
     fem = (fem[0] - c, fem[1])

@@ -1,9 +1,17 @@
-"""Per-face geometry of a bearing-surface triangle mesh: areas, inward normals, spring points on the design
+"""Per-face geometry of a bearing-surface triangle mesh: inward normals, spring points on the design
 sphere, thickness by ray, rim mask, sphere fit, generated caps and spheres, and the import checks (winding,
 holes, facing, manifoldness).
 
 Faces are (m, 3) int vertex indices into (v, 3) float vertices [m]. "Inward" means from the bearing surface
 toward the head centre.
+
+Why the ray cast and the sphere fit are our own, not trimesh's (``python scripts/bench_mesh.py``, default 22 752-face
+liner, 2 shared cores, one run; trimesh 5.2.5 without embree):
+  * thickness by ray, 22 752 rays onto 22 752 back triangles: ours 0.52 s, ``trimesh.ray.ray_triangle.
+    RayMeshIntersector`` 17.9 s (and it needs ``rtree``, not a dependency here); same distances to 1e-17 m.
+  * sphere fit of 11 472 vertices: ours (algebraic linear least squares, exact in one solve) 1.3 ms,
+    ``trimesh.nsphere.fit_nsphere`` (iterative leastsq, xtol 1e-8, radius = mean distance) 7-10 ms; they differ by
+    6e-12 m on an exact sphere and 2e-10 m with 2 um jitter: beyond round-off, so imported liners would change.
 """
 
 from __future__ import annotations
@@ -17,7 +25,6 @@ from ..errors import GeometryError, MeshError
 
 __all__ = [
     "read_surface",
-    "face_areas",
     "face_normals",
     "hemisphere_mesh",
     "project_to_sphere",
@@ -31,12 +38,6 @@ __all__ = [
     "sphere_mesh_region",
     "check_surface",
 ]
-
-
-def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """Flat-triangle areas [m^2] (m,)."""
-    t = vertices[faces]
-    return 0.5 * np.linalg.norm(np.cross(t[:, 1] - t[:, 0], t[:, 2] - t[:, 0]), axis=1)
 
 
 def face_normals(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
