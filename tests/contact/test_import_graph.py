@@ -14,9 +14,10 @@ import contact
 ROOT = Path(contact.__file__).resolve().parent
 
 
-def _loaded_after(statement: str) -> list[str]:
-    """Module names in sys.modules after running ``statement`` in a fresh interpreter."""
-    code = f"import json, sys; {statement}; print(json.dumps(sorted(sys.modules)))"
+def _loaded_after(statement: str) -> dict[str, str | None]:
+    """{module name: its file} of sys.modules after running ``statement`` in a fresh interpreter."""
+    code = (f"import json, sys; {statement}; "
+            "print(json.dumps({k: getattr(m, '__file__', None) for k, m in sorted(sys.modules.items())}))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True,
                          cwd=ROOT.parent).stdout
     return json.loads(out.strip().splitlines()[-1])
@@ -97,6 +98,9 @@ def test_import_contact_loads_no_msk_or_mujoco():
         bad = [m for m in loaded if m.split(".")[0].startswith(("msk", "mujoco"))]
         assert "contact" in loaded and not bad, (statement, bad)
     assert "contact.bearings.cartilage" in loaded
+    # every contact module comes from this checkout (an editable install elsewhere must not fill in a stale path)
+    foreign = {k: f for k, f in loaded.items() if k.split(".")[0] == "contact" and not Path(f).is_relative_to(ROOT)}
+    assert foreign == {}
 
 
 def test_kernel_loads_no_bearing():
