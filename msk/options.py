@@ -18,7 +18,7 @@ __all__ = ["OptionError", "LinerOptions", "NaturalHipOptions", "ReplayOptions", 
 
 SIDES = ("r", "l")
 CRITERIA = ("activation", "min_hip_force")
-BUILTIN_NAMES = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
+BUILTIN_NAMES = ("gait", "gait-synthetic", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
 
 
 class OptionError(MskError, ValueError):

@@ -1,7 +1,10 @@
 """Built-in motions of the model, each a :class:`~msk.motion.Motion` with ground reactions that balance it.
 
-* ``"gait"`` / ``"gait-fast"``: level walking at ~1.0 / ~1.5 m/s, one stride from heel strike of the studied
-  leg to its next heel strike (:mod:`msk.motions.gait`).
+* ``"gait"``: one measured stride of level walking (OpenSim's Moco example trial, ~1.2 m/s, shipped in
+  ``assets/moco_walk``), heel strike of the studied leg to its next heel strike, closed into a periodic cycle and
+  scaled to the model's leg length (:mod:`msk.motions.measured_gait`).
+* ``"gait-synthetic"`` / ``"gait-fast"``: generated level walking at ~1.0 / ~1.5 m/s from textbook joint curves
+  (:mod:`msk.motions.gait`).
 * ``"sit-to-stand"``: seat-off from a 50 cm chair to upright; ``"stand-to-sit"``: upright to seat contact
   (:mod:`msk.motions.sit_to_stand`); both feet loaded, the seat carries nothing in these phases.
 * ``"one-leg-stance"``: static stance on the ``side`` foot (:mod:`msk.motions.stance`).
@@ -28,7 +31,7 @@ from .grf_from_kinematics import (
 __all__ = ["BUILTIN_MOTIONS", "builtin_motion", "ContactCandidate", "GroundContact",
            "ground_reactions_from_kinematics", "with_kinematic_ground_reactions"]
 
-BUILTIN_MOTIONS = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
+BUILTIN_MOTIONS = ("gait", "gait-synthetic", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
 
 
 def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=None) -> Motion:
@@ -50,7 +53,11 @@ def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=Non
         from ..model import default_model
 
         model = default_model()
-    if name in ("gait", "gait-fast"):
+    if name == "gait":
+        from .measured_gait import measured_gait
+
+        return measured_gait(model, side, n_frames)[0]
+    if name in ("gait-synthetic", "gait-fast"):
         from .gait import gait_motion_kinematics
         from .gait_curves import gait_pattern
 

@@ -101,7 +101,7 @@ def gait_pattern(fast: bool = False) -> GaitPattern:
     leg = {name: fit_periodic([(_warp(p[0], stance), p[col]) for p in table], order=6)
            for name, table in _TABLES.items()}
     return GaitPattern(
-        name="gait-fast" if fast else "gait",
+        name="gait-fast" if fast else "gait-synthetic",
         speed=1.5 if fast else 1.0,
         stance=stance,
         vertical_amplitude=0.25 if fast else 0.15,

@@ -86,9 +86,11 @@ class StrideCut:
 
 
 def _lowpass(t: np.ndarray, x: np.ndarray, cutoff_hz: float) -> np.ndarray:
+    """Zero-lag 4th-order Butterworth, padded by 0.5 s of odd extension (scipy's default 15 samples would leave
+    edge transients over the ~0.1 s the closure reads near the data's end)."""
     fs = 1.0 / float(np.median(np.diff(t)))
     b, a = sps.butter(4, cutoff_hz / (0.5 * fs))
-    return sps.filtfilt(b, a, x, axis=0)
+    return sps.filtfilt(b, a, x, axis=0, padlen=min(x.shape[0] - 1, int(round(0.5 * fs))))
 
 
 def _contacts(t: np.ndarray, fz: np.ndarray) -> list[tuple[float, float]]:
@@ -142,10 +144,12 @@ def measured_gait(model, side: str = "r", n_frames: int = 201, *, data_dir: Path
         warnings.simplefilter("ignore", MotionWarning)
         kin = _plain_labels(kin)
     t = kin.time
-    strikes = tuple(a for a, _b in _contacts(grf_time, fz[side]) if a > grf_time[0])
-    if len(strikes) < 2:
-        raise ValueError(f"the plates hold fewer than two heel strikes of the {side} foot")
-    period = float(strikes[1] - strikes[0])
+    strikes = {s: tuple(a for a, _b in _contacts(grf_time, fz[s]) if a > grf_time[0]) for s in ("r", "l")}
+    periods = [float(v[1] - v[0]) for v in strikes.values() if len(v) >= 2]
+    if not periods:  # the right foot strikes the plates twice (the left's next step lands off them)
+        raise ValueError("the plates hold no foot's two successive heel strikes: no stride time")
+    period = periods[0]
+    strikes = strikes[side]
     keep = [c for c in kin.labels if c in model.coordinate_names or c in PELVIS_COORDINATES]
     splines = {}
     for name in keep:
@@ -159,7 +163,9 @@ def measured_gait(model, side: str = "r", n_frames: int = 201, *, data_dir: Path
     if window_start + period + BLEND_S > t[-1] - 0.05 or window_start < t[0]:
         raise ValueError(f"the coordinates span {t[0]:g}-{t[-1]:g} s: no {period:.3f} s stride from "
                          f"{window_start:g} s with a {BLEND_S:g} s blend")
-    start = next(s for s in strikes if window_start <= s <= window_start + period)
+    start = next((s for s in strikes if window_start <= s <= window_start + period), None)
+    if start is None:
+        raise ValueError(f"no heel strike of the {side} foot inside {window_start:g}-{window_start + period:g} s")
     u = np.linspace(0.0, 1.0, n_frames)
     offset = start + u * period - window_start
     t_data = window_start + np.mod(offset, period)  # the last frame (u = 1) reads the first one's instant

@@ -3,10 +3,10 @@
 A solved stride depends only on the skeleton (bodies, their masses and inertias, joints, the knee coupling and
 gravity; muscles, wraps and implant sites play no part), the gait pattern and the solver's code. Its key hashes
 exactly those: the pattern name, the subject scale, the myo-sim and MuJoCo versions, the compiled skeleton's arrays
-(:func:`skeleton_digest`) and the source text of :mod:`msk.motions`, :mod:`msk.motion` and
-:mod:`msk.dynamics.kinematics`. Any change to the skeleton or that code gives a new key, so a stale file is never
-used: the stride is solved again (and cached). Moving or editing model-composition code that leaves the skeleton
-as it was keeps the key.
+(:func:`skeleton_digest`) and the source text of the stride generator's modules (in :mod:`msk.motions`), of
+:mod:`msk.motion` and of :mod:`msk.dynamics.kinematics`. Any change to the skeleton or that code gives a new key,
+so a stale file is never used: the stride is solved again (and cached). Moving or editing model-composition code
+that leaves the skeleton as it was, or another built-in motion, keeps the key.
 
 Where: the project ships the generic model's strides in ``assets/strides/`` (regenerate with
 ``python scripts/write_stride_assets.py``; a test fails while they are out of date), and solutions for other
@@ -33,7 +33,10 @@ __all__ = ["stride_key", "skeleton_digest", "shipped_dir", "user_cache_dir", "sa
            "cached_stride"]
 
 _PKG = Path(__file__).resolve().parents[1]
-_SOURCES = sorted((_PKG / "motions").glob("*.py")) + [_PKG / "dynamics" / "kinematics.py", _PKG / "motion.py"]
+#: the solver's code: the stride generator and everything it imports (not the other built-in motions)
+_SOURCES = [_PKG / "motions" / f"{name}.py" for name in ("gait", "gait_solver", "gait_curves", "curves", "angmom",
+                                                          "fk", "foot", "stride_cache")]
+_SOURCES += [_PKG / "dynamics" / "kinematics.py", _PKG / "motion.py"]
 #: MjModel arrays that define the skeleton the stride is solved on (tree, geometry of joints, mass properties,
 #: the knee coupling); names of bodies and joints are hashed too, in order.
 _SKELETON_ARRAYS = ("body_parentid", "body_pos", "body_quat", "body_ipos", "body_iquat", "body_mass",

@@ -123,7 +123,7 @@ def test_gait_stance_foot_flat_phase_is_still_and_on_floor(model):
     """Mid-stance (foot flat, single support): the studied foot neither slides nor penetrates (< 1 mm)."""
     from msk.motions.grf import sole_contacts
 
-    motion = _motion(model, "gait")
+    motion = _motion(model, "gait-synthetic")
     pct = motion.cycle_percent
     flat = (pct >= 12.0) & (pct <= 24.0)  # foot flat (window 10-25 %), single support
     pos, _rot = _calcn_poses(model, motion, "r")
@@ -133,7 +133,7 @@ def test_gait_stance_foot_flat_phase_is_still_and_on_floor(model):
     assert np.abs(z).max() < 3e-3
 
 
-@pytest.mark.parametrize("name", ["gait", "gait-fast"])
+@pytest.mark.parametrize("name", ["gait-synthetic", "gait-fast"])
 def test_gait_swing_foot_clears_the_floor(model, name):
     """Swing: the lowest sole point stays above the floor (within the 3 mm the feet are allowed in double
     support) and clearly clears it in mid-swing (>= 5 mm; minimum toe clearance in normal gait ~13 mm,
@@ -151,7 +151,7 @@ def test_gait_swing_foot_clears_the_floor(model, name):
     assert z[mid].min() > 0.005
 
 
-@pytest.mark.parametrize("name", ["gait", "gait-fast"])
+@pytest.mark.parametrize("name", ["gait-synthetic", "gait-fast"])
 def test_gait_swing_ankle_stays_near_neutral(model, name):
     """Swing: the ankle stays within -20..20 deg (normal: a few degrees around neutral after the toe-off
     plantarflexion, Perry ch. 4); the solver caps dorsiflexion softly at 15 deg (it once bought toe clearance with
@@ -164,7 +164,7 @@ def test_gait_swing_ankle_stays_near_neutral(model, name):
     assert -20.0 < ankle.min() and ankle.max() < 20.0, (ankle.min(), ankle.max())
 
 
-@pytest.mark.parametrize("name", ["gait", "gait-fast"])
+@pytest.mark.parametrize("name", ["gait-synthetic", "gait-fast"])
 def test_gait_is_periodic(model, name):
     motion = _motion(model, name)
     np.testing.assert_allclose(motion.coordinates[-1], motion.coordinates[0], atol=1e-9)
@@ -172,7 +172,7 @@ def test_gait_is_periodic(model, name):
     stride = motion.pelvis_position[-1] - motion.pelvis_position[0]
     assert abs(stride[2]) < 1e-9 and abs(stride[0]) < 1e-6  # level, straight
     speed = np.linalg.norm(stride[:2]) / motion.time[-1]
-    assert speed == pytest.approx(1.0 if name == "gait" else 1.5, rel=1e-6)
+    assert speed == pytest.approx(1.0 if name == "gait-synthetic" else 1.5, rel=1e-6)
     assert stride[1] < 0  # MyoLeg walks toward -y
 
 
@@ -189,7 +189,7 @@ def test_gait_correlates_with_real_trial(model, reference_dir, coordinate):
     tab = _read_mot(reference_dir / "subject01_walk" / "subject01_walk1_rajagopal_generic_ik.mot")
     phase = (tab.time - 0.618) / (1.852 - 0.618)
     sel = (phase >= 0) & (phase <= 1)
-    motion = _motion(model, "gait")
+    motion = _motion(model, "gait-synthetic")
     ours = np.interp(phase[sel], motion.cycle_percent / 100.0, np.degrees(motion.coordinate(coordinate)))
     r = np.corrcoef(ours, tab.column(coordinate)[sel])[0, 1]
     assert r >= 0.9, f"{coordinate}: r = {r:.3f}"
@@ -201,7 +201,7 @@ def _humps(pct, fz):
     return (fz[pct <= 30].max(), fz[(pct >= 20) & (pct <= 40)].min(), fz[(pct >= 30) & (pct <= 65)].max())
 
 
-@pytest.mark.parametrize("name", ["gait", "gait-fast"])
+@pytest.mark.parametrize("name", ["gait-synthetic", "gait-fast"])
 def test_gait_double_support_trailing_foot_pushes_leading_foot_brakes(model, name):
     """Force plates in double support: the trailing foot's shear is propulsive, the leading foot's braking (each
     ~0.1-0.2 BW), far more than their small sum, the whole body's (msk.motions.grf, sagittal pivot)."""
@@ -228,7 +228,7 @@ def test_gait_vertical_grf_humps_match_real_trial(model, reference_dir):
     sel = (tab.time >= 0.618) & (tab.time <= 1.852)
     pct_real = 100.0 * (tab.time[sel] - 0.618) / (1.852 - 0.618)
     real = _humps(pct_real, tab.column("ground_force_vy")[sel] / (72.6 * 9.81))
-    motion = _motion(model, "gait")
+    motion = _motion(model, "gait-synthetic")
     ours = _humps(motion.cycle_percent, motion.ground_reaction("calcn_r").force[:, 2] / model.weight)
     np.testing.assert_allclose([ours[0], ours[2]], [real[0], real[2]], rtol=0.15)
     assert ours[1] < min(ours[0], ours[2]) - 0.1  # a real valley between two humps
@@ -251,7 +251,7 @@ def test_gait_hip_moment_extensor_then_flexor(model):
     """Walking: hip extensor moment in loading response (0-20 %), flexor moment in late stance (40-60 %)."""
     from msk.dynamics.inverse_dynamics import inverse_dynamics
 
-    motion = _motion(model, "gait")
+    motion = _motion(model, "gait-synthetic")
     loads = inverse_dynamics(model, _states(model, motion), motion.ground_reactions)
     hip = loads.coordinate_forces[:, model.coordinate_index("hip_flexion_r")]
     pct = motion.cycle_percent
@@ -259,7 +259,7 @@ def test_gait_hip_moment_extensor_then_flexor(model):
     assert hip[(pct > 40) & (pct < 60)].max() > 0.2 * model.mass
 
 
-@pytest.mark.parametrize(("name", "tol_rad", "tol_m", "tol_bw"), [("gait", 1e-9, 1e-9, 1e-4),
+@pytest.mark.parametrize(("name", "tol_rad", "tol_m", "tol_bw"), [("gait-synthetic", 1e-9, 1e-9, 1e-4),
                                                                   ("one-leg-stance", 2e-3, 1e-3, 1e-9)])
 def test_left_side_mirrors_right_side(model, name, tol_rad, tol_m, tol_bw):
     """Studying the left leg gives the mirror image (world x -> -x, up to where the motion starts) of studying the
@@ -283,7 +283,7 @@ def test_left_side_mirrors_right_side(model, name, tol_rad, tol_m, tol_bw):
 
 def test_frame_count_only_resamples(model):
     """n_frames changes the sampling, not the motion: 101 frames are every other frame of 201."""
-    coarse, fine = builtin_motion("gait", n_frames=101, model=model), _motion(model, "gait")
+    coarse, fine = builtin_motion("gait-synthetic", n_frames=101, model=model), _motion(model, "gait-synthetic")
     np.testing.assert_array_equal(coarse.coordinates, fine.coordinates[::2])
     np.testing.assert_array_equal(coarse.pelvis_position, fine.pelvis_position[::2])
     np.testing.assert_allclose(coarse.time, fine.time[::2], rtol=0, atol=1e-12)
@@ -301,7 +301,7 @@ def slow_walk(model):
     from msk.dynamics.inverse_dynamics import inverse_dynamics
     from msk.pipeline import simulate
 
-    motion = _motion(model, "gait")
+    motion = _motion(model, "gait-synthetic")
     loads = inverse_dynamics(model, _states(model, motion), motion.ground_reactions)
     return motion, loads, simulate(motion, model=model)
 

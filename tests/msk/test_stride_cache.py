@@ -43,6 +43,7 @@ def test_key_follows_pattern_and_scale():
 
     class Scaled:
         scale = "SubjectScale(mass_kg=60, height_m=1.6)"
+        model = m.model
 
     assert stride_key(Scaled, slow) != stride_key(m, slow)
 
@@ -52,6 +53,7 @@ def test_cache_solves_once_then_reads(tmp_path, monkeypatch):
 
     class Other:
         scale = "a subject with no shipped stride"
+        model = default_model().model
 
     calls = []
 
