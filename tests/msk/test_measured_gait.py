@@ -1,0 +1,130 @@
+"""The built-in gait from the measured Moco stride: one closed periodic cycle that is the measured data away from
+the seam, balanced exactly by the model's own dynamics, and checked against the trial's own force plates and the
+same model on the measured trial."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+import msk
+from msk.dynamics.kinematics import is_periodic
+from msk.motions.measured_gait import BLEND_S, DATA_DIR, WINDOW_START_S, _leg_length, _lowpass, measured_gait
+from msk.report import msk_summary
+
+
+@pytest.fixture(scope="module")
+def model():
+    return msk.default_model()
+
+
+@pytest.fixture(scope="module")
+def gait(model):
+    return measured_gait(model, "r", 201)
+
+
+@pytest.fixture(scope="module")
+def trial(model):
+    """The shipped trial itself, with its force plates (the reference the built-in is cut from)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", msk.MotionWarning)  # the header miscounts its columns; knee_beta dropped
+        return msk.load_opensim_motion(DATA_DIR / "coordinates.sto", DATA_DIR / "grf_walk.mot",
+                                       DATA_DIR / "grf_walk.xml", model_coordinates=model.coordinate_names)
+
+
+def test_one_periodic_cycle_from_heel_strike(gait):
+    motion, cut = gait
+    assert is_periodic(motion)
+    assert cut.heel_strikes_s[1] == pytest.approx(1.4115, abs=2e-3)  # the plates' right heel strike (README 1.412)
+    assert cut.period_s == pytest.approx(1.412 - 0.267, abs=3e-3)
+    right = next(g for g in motion.ground_reactions if g.body == "calcn_r").force[:, 2]
+    assert right[0] < 0.05 * right.max() < right[5]  # the cycle starts as the right foot lands
+    # the closure is a small correction: a few hundredths of a radian, under 2 cm
+    angles = {k: v for k, v in cut.closure.items() if not k.startswith("pelvis_t")}
+    assert max(angles.values()) < 0.1 and max(cut.closure[k] for k in ("pelvis_tx", "pelvis_ty", "pelvis_tz")) < 0.02
+
+
+def test_the_cycle_is_the_measured_data_away_from_the_seam(model, gait):
+    """Outside the blend the joint angles equal the filtered data at the instant the phase maps to."""
+    from msk.io.convert import _plain_labels
+    from msk.io.opensim import read_opensim_table
+
+    motion, cut = gait
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", msk.MotionWarning)
+        kin = _plain_labels(read_opensim_table(DATA_DIR / "coordinates.sto"))
+    u = motion.cycle_percent / 100.0
+    t_data = WINDOW_START_S + np.mod(cut.heel_strikes_s[1] + u * cut.period_s - WINDOW_START_S, cut.period_s)
+    away = t_data > WINDOW_START_S + BLEND_S + 0.01
+    for name in ("hip_flexion_r", "knee_angle_r", "ankle_angle_r", "hip_adduction_l", "lumbar_extension"):
+        data = np.interp(t_data, kin.time, _lowpass(kin.time, kin.column(name), 6.0))
+        got = motion.coordinates[:, motion.coordinate_names.index(name)]
+        ramp = cut.closure[name]  # the linear drift ramp is the only change there
+        np.testing.assert_allclose(got[away], data[away], atol=ramp + 1e-6, err_msg=name)
+
+
+def test_no_jump_in_acceleration_at_the_seam(model, gait):
+    """C2 closure: the second differences across the seam are like those of their neighbours."""
+    motion, cut = gait
+    seam_u = (WINDOW_START_S + cut.period_s - cut.heel_strikes_s[1]) / cut.period_s
+    k = int(round(seam_u * (motion.n_frames - 1)))
+    q = motion.coordinates
+    acc = np.diff(q, 2, axis=0)
+    jump = np.abs(np.diff(acc, axis=0))  # third differences
+    near = jump[k - 3:k + 2].max(axis=0)
+    typical = np.percentile(jump, 95, axis=0) + 1e-9
+    assert np.all(near <= 3.0 * typical), dict(zip(motion.coordinate_names, np.round(near / typical, 1)))
+
+
+def test_balanced_by_the_models_dynamics(model, gait):
+    result = msk.simulate(gait[0], model=model)
+    assert np.abs(result.residual_force).max() < 1e-6 * result.body_weight
+    assert np.abs(result.residual_moment).max() < 1e-6 * result.body_weight
+
+
+def test_vertical_force_humps_match_the_force_plates(model, gait, trial):
+    """The left foot's stance is complete in the data (0.836-1.590 s): the model's predicted vertical force humps
+    against the plate's, each within 10 % (ground reactions here come from dynamics, not from the plates)."""
+    motion, _ = measured_gait(model, "l", 201)
+    pred = next(g for g in motion.ground_reactions if g.body == "calcn_l").force[:, 2]
+    plate = next(g for g in trial.ground_reactions if g.body == "calcn_l").force[:, 2]
+    stance = (trial.time > 0.836) & (trial.time < 1.59)
+    mid = 0.5 * (0.836 + 1.59)
+    humps_plate = [plate[stance & (trial.time < mid)].max(), plate[stance & (trial.time >= mid)].max()]
+    t = motion.time
+    t_mid = mid - 0.836
+    humps_pred = [pred[t < t_mid].max(), pred[(t >= t_mid) & (t < 1.59 - 0.836)].max()]
+    mass_ratio = model.mass / 85.27  # the subject's model mass (subject_walk_scaled.osim)
+    for p, m in zip(humps_pred, humps_plate):
+        assert p == pytest.approx(m * mass_ratio, rel=0.10)
+
+
+def test_hip_first_peak_matches_the_same_model_on_the_measured_trial(model, trial):
+    """Left stance (complete in the trial): the built-in's first hip peak within 10 % of the model driven by the
+    trial's own coordinates and plates. Both in multiples of the model's weight, the plates scaled to its mass."""
+    builtin = msk_summary(msk.simulate(measured_gait(model, "l", 201)[0], model=model, side="l"))
+    measured = msk_summary(msk.simulate(trial, model=model, side="l"))
+    scale = 85.27 / model.mass  # the plates carry the 85.3 kg subject
+    assert builtin["hip_first_peak_bw"] == pytest.approx(measured["hip_first_peak_bw"] / scale, rel=0.10)
+
+
+@pytest.mark.xfail(strict=True, reason="measured: the built-in's second peak is ~18 % below the trial's with its "
+                   "plates on the generic model, plates scaled to its mass (3.94 vs 4.80 BW); the plates' ground forces agree within "
+                   "0.05 BW, but that run carries 30-45 N m of pelvis residual moment in late stance")
+def test_hip_second_peak_matches_the_same_model_on_the_measured_trial(model, trial):
+    builtin = msk_summary(msk.simulate(measured_gait(model, "l", 201)[0], model=model, side="l"))
+    measured = msk_summary(msk.simulate(trial, model=model, side="l"))
+    scale = 85.27 / model.mass
+    assert builtin["hip_second_peak_bw"] == pytest.approx(measured["hip_second_peak_bw"] / scale, rel=0.10)
+
+
+def test_pelvis_path_scaled_to_the_models_legs(model):
+    from msk.model import SubjectScale, build_model
+
+    tall = build_model(scale=SubjectScale(mass_kg=80.0, height_m=1.85))
+    short, long_ = measured_gait(model, "r", 51)[0], measured_gait(tall, "r", 51)[0]
+    ratio = _leg_length(tall, "r") / _leg_length(model, "r")
+    advance = [m.pelvis_position[-1] - m.pelvis_position[0] for m in (short, long_)]
+    np.testing.assert_allclose(advance[1], advance[0] * ratio, rtol=1e-6, atol=1e-9)
