@@ -111,8 +111,8 @@ def test_hip_first_peak_matches_the_same_model_on_the_measured_trial(model, tria
 
 
 @pytest.mark.xfail(strict=True, reason="measured: the built-in's second peak is ~18 % below the trial's with its "
-                   "plates on the generic model, plates scaled to its mass (3.94 vs 4.80 BW); the plates' ground forces agree within "
-                   "0.05 BW, but that run carries 30-45 N m of pelvis residual moment in late stance")
+                   "plates (generic model, plates scaled to its mass: 3.94 vs 4.80 BW); the ground forces agree "
+                   "within 0.05 BW, but the trial's run carries 30-45 N m of pelvis residual moment in late stance")
 def test_hip_second_peak_matches_the_same_model_on_the_measured_trial(model, trial):
     builtin = msk_summary(msk.simulate(measured_gait(model, "l", 201)[0], model=model, side="l"))
     measured = msk_summary(msk.simulate(trial, model=model, side="l"))
