@@ -19,11 +19,13 @@ Closure
     pelvis wanders ~1.5 cm sideways in a stride) and its rate. Two steps close the window, each changing no
     acceleration it does not have to: (1) the value mismatch ``d0 = q(t0 + T) - q(t0)`` (less the stride's forward
     advance for the progression) is removed by a linear ramp over the whole window (no acceleration at all);
-    (2) over the window's first :data:`BLEND_S` the signal is blended into its own continuation one stride later,
-    ``q_c(t) = q(t) + (1 - w) (q(t + T) - q(t))`` with the quintic smooth step ``w`` (0 to 1, first and second
-    derivatives zero at both ends). At the seam ``q_c`` and its first two derivatives then agree, so the cycle is
-    twice continuously differentiable (inverse dynamics sees no jump). :class:`StrideCut` reports the largest
-    change per coordinate.
+    (2) for joint angles, over the window's first :data:`BLEND_S` the signal is blended into its own continuation
+    one stride later, ``q_c(t) = q(t) + (1 - w) (q(t + T) - q(t))`` with the quintic smooth step ``w`` (0 to 1,
+    first and second derivatives zero at both ends); for the pelvis translations, whose accelerations are the whole
+    body's, the rate and acceleration mismatches are instead spread over the whole window by two polynomials
+    (:func:`stride_closure_global`). At the seam every coordinate and its first two derivatives then agree, so the
+    cycle is twice continuously differentiable (inverse dynamics sees no jump). :class:`StrideCut` reports the
+    largest change per coordinate.
 
 Filter and sampling
     The coordinates are low-pass filtered first (4th-order zero-lag Butterworth at the reader's 6 Hz, as for any
@@ -68,6 +70,7 @@ SUBJECT_LEG_LENGTH_M = 0.3988529689622225 + 0.46517425728
 CONTACT_N = 20.0
 #: forward pelvis translation keeps its stride advance (OpenSim ground x)
 _PROGRESSION = "pelvis_tx"
+_TRANSLATIONS = ("pelvis_tx", "pelvis_ty", "pelvis_tz")
 #: [s] length of the blend that closes the cycle, and the start of the cut window
 BLEND_S = 0.1
 WINDOW_START_S = 0.5
@@ -129,6 +132,22 @@ def stride_closure(spline: CubicSpline, t: np.ndarray, t0: float, period: float,
     return q + (1.0 - w) * (later - q)
 
 
+def stride_closure_global(spline: CubicSpline, t: np.ndarray, t0: float, period: float,
+                          advance: float = 0.0) -> np.ndarray:
+    """Closure spread over the whole window, for the pelvis translations: the value mismatch by a linear ramp,
+    the rate mismatch ``d1`` by a parabola (constant acceleration ``-d1 / T``) and the acceleration mismatch ``d2``
+    by ``c x^3 (x - 1)^2`` (x = (t - t0) / T), so that the whole body's centre of mass gets no short burst of
+    acceleration (a blend over 0.1 s would turn a millimetre into ~0.5 m/s^2 of sway)."""
+    t = np.asarray(t, dtype=float)
+    d = [float(spline(t0 + period, k) - spline(t0, k)) for k in range(3)]
+    d[0] -= advance
+    x = (t - t0) / period
+    ramp = -d[0] * x
+    parabola = -d[1] * period * (x**2 - x) / 2.0
+    quintic = -d[2] * period**2 / 2.0 * x**3 * (x - 1.0) ** 2
+    return spline(t) + ramp + parabola + quintic
+
+
 def measured_gait(model, side: str = "r", n_frames: int = 201, *, data_dir: Path = DATA_DIR) -> tuple[Motion,
                                                                                                       StrideCut]:
     """The measured stride of the ``side`` leg on ``model`` (see the module docstring), with ground reactions."""
@@ -173,8 +192,9 @@ def measured_gait(model, side: str = "r", n_frames: int = 201, *, data_dir: Path
     dense = np.linspace(window_start, window_start + period, 2001)
     for name in keep:
         sp, advance = splines[name]
-        closure[name] = float(np.max(np.abs(stride_closure(sp, dense, window_start, period, advance) - sp(dense))))
-        values = stride_closure(sp, t_data, window_start, period, advance)
+        close = stride_closure_global if name in _TRANSLATIONS else stride_closure
+        closure[name] = float(np.max(np.abs(close(sp, dense, window_start, period, advance) - sp(dense))))
+        values = close(sp, t_data, window_start, period, advance)
         if advance:  # frames read from the window's first part come one stride later
             values = values + np.where(offset >= period, advance, 0.0)
         columns.append(values)
