@@ -260,12 +260,14 @@ def _check_counts(header: dict[str, str], ncol: int, nrow: int, path: str) -> No
 
 def write_opensim_table(path: str | os.PathLike[str], time, labels, data, *, name: str | None = None,
                         in_degrees: bool = False, comments: tuple[str, ...] | list[str] = (),
-                        precision: int = 12) -> None:
-    """Write a Storage version 1 table (OpenSim 3 and 4 open it), atomically.
+                        precision: int | None = 12, allow_nan: bool = False) -> None:
+    """Write a Storage version 1 table (OpenSim 3 and 4 open it), atomically. The project's one .sto writer.
 
     time: [s], shape (n,), strictly increasing. labels: m column labels (without ``time``). data: shape (n, m),
-    finite. ``in_degrees`` is written as the header's ``inDegrees`` (the caller converts the numbers).
-    Values are written with ``precision`` significant digits (``%.{precision}g``).
+    finite (``allow_nan``: NaN marks a frame without a value, e.g. a failed static-optimisation frame; OpenSim
+    reads it as NaN). ``in_degrees`` is written as the header's ``inDegrees`` (the caller converts the numbers).
+    Values are written with ``precision`` significant digits (``%.{precision}g``), or, with ``None``, as the
+    shortest text that reads back to the same double (``repr``).
     """
     p = str(path)
     t = np.asarray(time, dtype=np.float64)
@@ -273,14 +275,18 @@ def write_opensim_table(path: str | os.PathLike[str], time, labels, data, *, nam
     labels = [str(s) for s in labels]
     if t.ndim != 1 or t.size == 0 or d.shape != (t.size, len(labels)):
         raise MotionFormatError(f"cannot write: time {t.shape}, data {d.shape}, {len(labels)} labels", path=p)
-    if not (np.isfinite(t).all() and np.isfinite(d).all()):
+    if not (np.isfinite(t).all() and (np.isfinite(d) | (allow_nan & np.isnan(d))).all()):
         raise MotionFormatError("cannot write NaN or inf values", path=p)
     if (np.diff(t) <= 0).any():
         raise MotionFormatError("cannot write: time is not strictly increasing", path=p)
     for s in labels:
         if not s or any(c.isspace() for c in s):
             raise MotionFormatError(f"column label {s!r} is empty or contains white space", path=p)
-    fmt = f"%.{int(precision)}g"
+    def fmt(v: float) -> str:
+        if v != v:
+            return "NaN"
+        return repr(float(v)) if precision is None else f"%.{int(precision)}g" % v
+
     title = name if name is not None else Path(p).name
     with atomic_open(p, "w") as fh:
         fh.write(f"{title}\nversion=1\nnRows={t.size}\nnColumns={len(labels) + 1}\n")
@@ -295,4 +301,4 @@ def write_opensim_table(path: str | os.PathLike[str], time, labels, data, *, nam
         fh.write("\t".join(["time", *labels]) + "\n")
         block = np.column_stack([t, d])
         for row in block:
-            fh.write("\t".join(fmt % v for v in row) + "\n")
+            fh.write("\t".join(fmt(v) for v in row.tolist()) + "\n")

@@ -90,14 +90,14 @@ def write_csv(path: str | os.PathLike[str], time, names: Sequence[str], values) 
 def write_sto(
     path: str | os.PathLike[str], time, names: Sequence[str], values, *, name: str = "hipcontact"
 ) -> Path:
-    """OpenSim Storage (.sto) version 1, ``inDegrees=no`` (angles, if any, must be in radians)."""
+    """OpenSim Storage (.sto) version 1, ``inDegrees=no`` (angles, if any, must be in radians); values read back
+    exactly; NaN where a frame has none. Written by :func:`msk.io.opensim.write_opensim_table`, the one writer."""
+    from ..io.opensim import write_opensim_table
+
     t, names, v = _validate(time, names, values)
     if not name or "\n" in name or "=" in name:
         raise ValueError(f"table name {name!r}: must be one non-empty line without '='")
-    with atomic_open(path, "w") as fh:
-        fh.write(f"{name}\nversion=1\nnRows={len(t)}\nnColumns={len(names) + 1}\ninDegrees=no\nendheader\n")
-        fh.write("\t".join(("time", *names)) + "\n")
-        fh.write(_rows(t, v, "\t"))
+    write_opensim_table(path, t, names, v, name=name, in_degrees=False, precision=None, allow_nan=True)
     return Path(path)
 
 
