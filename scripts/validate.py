@@ -52,7 +52,9 @@ def machine() -> list[tuple[str, str]]:
 
 def run_tests() -> tuple[str, list[tuple[str, str, float]]]:
     with atomic_path(ROOT / ".validate-junit.xml") as junit:
-        proc = subprocess.run([sys.executable, "-m", "pytest", "-q", f"--junitxml={junit}"], cwd=ROOT,
+        # every test, the slow validation ones included (the default run deselects them: pyproject addopts)
+        proc = subprocess.run([sys.executable, "-m", "pytest", "-q", "-m", "slow or not slow", f"--junitxml={junit}"],
+                              cwd=ROOT,
                               capture_output=True, text=True)
         rows = []
         try:

@@ -74,6 +74,7 @@ def test_shipped_strides_are_current(fast):
         "assets/strides/ is out of date with msk.motions: run `python scripts/write_stride_assets.py`")
 
 
+@pytest.mark.slow  # one stride solve: 30 s on a quiet 2-core machine, minutes on a busy one
 def test_shipped_stride_equals_a_fresh_solve():
     """The shipped file is the solver's output (two code paths agree).
 
