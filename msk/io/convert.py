@@ -147,7 +147,34 @@ def _angles_to_rad(table: OpenSimTable, in_degrees: bool | None, check: list[str
             msg = (f"value {raw!r} read as radians (per {src}) is beyond any joint's range (|q| > {_MAX_ANGLE_RAD} "
                    "rad): the file looks like degrees; pass in_degrees=True (CLI: --in-degrees) if it is")
         raise MotionFormatError(msg, path=table.path, line=table.line_of_row(k), column=label)
+    if degrees:
+        _refuse_radians_read_as_degrees(table, data, check)
     return data, degrees
+
+
+#: [deg] a moving knee or hip turns through more than this; a file whose every angle stays within it while the knee
+#: moves at all is radians declared as degrees
+_RADIAN_LIKE_DEG = 3.5
+_MOVING_JOINTS = ("knee_angle_r", "knee_angle_l", "hip_flexion_r", "hip_flexion_l")
+
+
+def _refuse_radians_read_as_degrees(table: OpenSimTable, data_rad: np.ndarray, check: list[str]) -> None:
+    """The other direction of the range check: a degrees file of a real movement has knee or hip angles beyond
+    3.5 deg somewhere; if every angle stays within +-3.5 while the knee or hip still moves by more than 0.5 of
+    them (a movement, not a held pose), the numbers are radians and the header is wrong."""
+    raw = np.asarray(table.data, dtype=np.float64)
+    angles = [c for c in check if not _is_translation(c) and c not in _UNBOUNDED]
+    moving = [c for c in _MOVING_JOINTS if c in angles]
+    if not angles or not moving:
+        return
+    cols = [table.labels.index(c) for c in angles]
+    largest = float(np.abs(raw[:, cols]).max())
+    travel = max(float(np.ptp(raw[:, table.labels.index(c)])) for c in moving)
+    if largest <= _RADIAN_LIKE_DEG and travel > 0.5:
+        raise MotionFormatError(
+            f"the file says its angles are in degrees, but every joint angle stays within +-{largest:.3g} while the "
+            f"knee/hip moves through {travel:.3g}: these are radians (a walking knee bends ~60 deg); pass "
+            "in_degrees=False (CLI: --in-degrees no) or fix the inDegrees header", path=table.path)
 
 
 def _plain_labels(table: OpenSimTable) -> OpenSimTable:

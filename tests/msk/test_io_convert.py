@@ -363,3 +363,28 @@ def test_motion_without_ground_reactions_writes_only_coordinates(tmp_path):
     assert (tmp_path / "k.mot").is_file() and not (tmp_path / "g.mot").exists()
     back = load_opensim_motion(tmp_path / "k.mot", **NOFILTER)
     assert back.ground_reactions == () and np.allclose(back.coordinates, m.coordinates, atol=1e-11)
+
+
+def test_radians_declared_as_degrees_are_refused(tmp_path):
+    """The other direction of the unit check (issue 15): a walking knee in radians (0-1.1) under inDegrees=yes
+    would be read as a knee that barely bends; it is refused, naming the fix. A held pose in degrees passes."""
+    from msk.io.convert import load_opensim_motion
+
+    t = np.linspace(0.0, 1.0, 101)
+    knee = 0.55 - 0.55 * np.cos(2 * np.pi * t)  # rad, 0..1.1
+    hip = 0.3 * np.sin(2 * np.pi * t)
+    rows = "\n".join("\t".join(repr(float(v)) for v in (a, 0.0, 0.0, 0.0, 0.0, 0.95, 0.0, h, k))
+                     for a, h, k in zip(t, hip, knee))
+    labels = "\t".join(["time", "pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz",
+                        "hip_flexion_r", "knee_angle_r"])
+    bad = tmp_path / "radians_as_degrees.mot"
+    bad.write_text(f"Coordinates\nversion=1\nnRows=101\nnColumns=9\ninDegrees=yes\nendheader\n{labels}\n{rows}\n")
+    with pytest.raises(MotionFormatError, match="these are radians.*--in-degrees no"):
+        load_opensim_motion(bad)
+    with pytest.warns(UserWarning, match="lacks"):  # read as radians, it loads
+        load_opensim_motion(bad, in_degrees=False)
+    held = tmp_path / "held.mot"  # a still pose in degrees: small angles, no movement
+    still = "\n".join(f"{a!r}\t0\t0\t0\t0\t0.95\t0\t2.0\t3.0" for a in t)
+    held.write_text(f"Coordinates\nversion=1\nnRows=101\nnColumns=9\ninDegrees=yes\nendheader\n{labels}\n{still}\n")
+    with pytest.warns(UserWarning, match="lacks"):
+        load_opensim_motion(held)
