@@ -384,7 +384,7 @@ def test_radians_declared_as_degrees_are_refused(tmp_path):
     with pytest.warns(UserWarning, match="lacks"):  # read as radians, it loads
         load_opensim_motion(bad, in_degrees=False)
     held = tmp_path / "held.mot"  # a still pose in degrees: small angles, no movement
-    still = "\n".join(f"{a!r}\t0\t0\t0\t0\t0.95\t0\t2.0\t3.0" for a in t)
+    still = "\n".join(f"{float(a)!r}\t0\t0\t0\t0\t0.95\t0\t2.0\t3.0" for a in t)
     held.write_text(f"Coordinates\nversion=1\nnRows=101\nnColumns=9\ninDegrees=yes\nendheader\n{labels}\n{still}\n")
     with pytest.warns(UserWarning, match="lacks"):
         load_opensim_motion(held)
