@@ -9,6 +9,7 @@ __all__ = [
     "UnknownCoordinateError",
     "InfeasibleFrameError",
     "OutputExistsError",
+    "OsimImportError",
 ]
 
 
@@ -67,3 +68,12 @@ class InfeasibleFrameError(MskError):
 
 class OutputExistsError(MskError):
     """The output folder already holds results and --overwrite was not given."""
+
+
+class OsimImportError(MskError):
+    """An OpenSim model cannot be converted to MJCF; the message names the file and the element path."""
+
+    def __init__(self, message: str, *, path: str | None = None, element: str | None = None) -> None:
+        where = ", ".join(s for s in (str(path) if path else "", element or "") if s)
+        super().__init__((where + ": " if where else "") + message)
+        self.path, self.element = path, element

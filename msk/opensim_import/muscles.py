@@ -1,0 +1,297 @@
+"""OpenSim muscles as MuJoCo spatial tendons + ``muscle`` actuators, markers as sites, wrap objects as wrap geoms.
+
+Muscle parameters. MuJoCo's muscle (``mju_muscleGain``) has an inelastic tendon: the fibre length *along the
+tendon* is the path length minus the tendon slack length, and it normalises lengths by
+``L0 = (lengthrange1 - lengthrange0) / (range1 - range0)`` with ``l_norm = range0 + (L_path - lengthrange0) / L0``.
+For l_norm to be the OpenSim normalised fibre length projected on the tendon, L0 must be the optimal fibre length
+projected on the tendon, ``L0 = L_opt cos(alpha_opt)``, and ``lengthrange = L_slack + L0 * range``
+(``range`` = MuJoCo's default operating range (0.75, 1.05); with it ``lengthrange0 - range0 L0 = L_slack``). The
+peak force is the along-tendon force at optimum, ``force = F_max cos(alpha_opt)``. (MyoLeg's conversion of
+Rajagopal 2016 uses ``L0 = L_opt`` and ``force = F_max``, i.e. it ignores pennation: the tendon slack lengths agree,
+L0 differs by cos(alpha_opt), under 3 % for most hip muscles.) ``vmax`` is OpenSim's
+``max_contraction_velocity`` [L_opt/s]; the passive curve reaches F_max at ``lmax = 1 + passive strain at one
+norm force`` (Thelen ``FmaxMuscleStrain``, Millard ``strain_at_one_norm_force``, DeGroote
+``passive_fiber_strain_at_one_norm_force``; MuJoCo's ``fpmax = 1`` there); the active force-length,
+force-velocity and tendon curves are MuJoCo's own, not OpenSim's (reported).
+
+Path points: PathPoint -> a site; ConditionalPathPoint -> a plain site (always active; reported with its range);
+MovingPathPoint -> a site on a tiny-mass carrier body (child of the point's frame) with up to three slide joints
+whose values are quartic fits of the location functions of their coordinates (joint equalities, as the knee),
+so the path, its length and moment arms follow the moving point (the fit error is reported). WrapCylinder ->
+MuJoCo wrap ``cylinder`` (infinite in MuJoCo, finite in OpenSim), with a side site at 1.5 radii along its quadrant
+axis when the quadrant is set; WrapSphere -> ``sphere``; WrapEllipsoid -> a sphere of the mean semi-axis
+(reported); WrapTorus and other types are dropped (reported). MuJoCo admits one wrap geom between two path
+sites: each PathWrap goes on the segment of its point range nearest to the wrap object at the reference pose;
+a second wrap on an already used segment is dropped (reported).
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .bodies_joints import TINY_MASS, BodySpec, DependentJoint, JointSpec, Skeleton, Transform, fit_quartic
+from .osim_xml import OsimDocument, float_of, read_function, text_of, vec
+
+__all__ = ["MuscleSpec", "PathElement", "read_muscles", "read_markers", "SUPPORTED_MUSCLES", "MUSCLE_RANGE"]
+
+SUPPORTED_MUSCLES = ("Thelen2003Muscle", "Millard2012EquilibriumMuscle", "Millard2012AccelerationMuscle",
+                     "DeGrooteFregly2016Muscle")
+#: MuJoCo's default normalised operating range of a muscle (its ``range``)
+MUSCLE_RANGE = (0.75, 1.05)
+_PASSIVE_STRAIN = {"Thelen2003Muscle": ("FmaxMuscleStrain", 0.6),
+                   "Millard2012EquilibriumMuscle": ("strain_at_one_norm_force", 0.7),
+                   "Millard2012AccelerationMuscle": ("strain_at_one_norm_force", 0.7),
+                   "DeGrooteFregly2016Muscle": ("passive_fiber_strain_at_one_norm_force", 0.6)}
+_POINT_TYPES = ("PathPoint", "ConditionalPathPoint", "MovingPathPoint")
+
+
+@dataclass(frozen=True)
+class PathElement:
+    """A tendon path element: kind ``site`` (name) or ``geom`` (name, sidesite or "")."""
+
+    kind: str
+    name: str
+    sidesite: str = ""
+
+
+@dataclass
+class MuscleSpec:
+    name: str
+    kind: str
+    max_isometric_force: float
+    optimal_fiber_length: float
+    tendon_slack_length: float
+    pennation: float
+    vmax: float
+    lmax: float
+    path: list = field(default_factory=list)
+    wrap_requests: list = field(default_factory=list)   # (wrap name, first, last point index 1-based or -1)
+    sites: list = field(default_factory=list)           # site names in order
+
+    @property
+    def l0(self) -> float:
+        """[m] MuJoCo's optimal length: the optimal fibre length along the tendon."""
+        return self.optimal_fiber_length * float(np.cos(self.pennation))
+
+    @property
+    def lengthrange(self) -> tuple[float, float]:
+        return tuple(self.tendon_slack_length + self.l0 * r for r in MUSCLE_RANGE)
+
+    @property
+    def force(self) -> float:
+        return self.max_isometric_force * float(np.cos(self.pennation))
+
+
+def _unique(name: str, taken: set, prefix: str) -> str:
+    if name not in taken:
+        taken.add(name)
+        return name
+    base, k = f"{prefix}/{name}", 2
+    name = base
+    while name in taken:
+        name, k = f"{base}_{k}", k + 1
+    taken.add(name)
+    return name
+
+
+def _point_frame(doc: OsimDocument, sk: Skeleton, el: ET.Element) -> tuple[str, Transform]:
+    from .bodies_joints import _frame_body
+
+    path = text_of(el, "socket_parent_frame") or text_of(el, "body")
+    if not path:
+        raise doc.error("path point without <socket_parent_frame>", el)
+    body = _frame_body(path)
+    if body is not None:
+        if body not in sk.bodies or body == "ground":
+            raise doc.error(f"path point on body {body!r}, which the model does not have (bodies: "
+                            f"{', '.join(sorted(b for b in sk.bodies if b != 'Full Body'))})", el)
+        return body, Transform.identity()
+    key = path if path.startswith("/") else "/" + path
+    if key in sk.frames:
+        return sk.frames[key]
+    raise doc.error(f"path point on frame {path!r}, which the model does not have", el)
+
+
+def _coord_of(doc, sk, el, tag) -> str:
+    s = text_of(el, tag)
+    if not s:
+        raise doc.error(f"moving path point without <{tag}>", el)
+    name = s.rsplit("/", 1)[-1]
+    if name not in sk.coordinates:
+        raise doc.error(f"moving path point follows coordinate {name!r}, not a model coordinate", el)
+    return name
+
+
+def _moving_point(doc, sk, el, body, b_from_f, site, notes) -> None:
+    """Carrier body with coupled slides for a MovingPathPoint (see the module docstring)."""
+    carrier = BodySpec(f"{site}_carrier", body, Transform(b_from_f.rot, b_from_f.pos), TINY_MASS, np.zeros(3),
+                       np.array([1e-9, 1e-9, 1e-9, 0, 0, 0]))
+    pos = np.zeros(3)
+    worst = 0.0
+    for k, ax in enumerate("xyz"):
+        fel = el.find(f"{ax}_location")
+        if fel is None or not len(fel):
+            raise doc.error(f"moving path point without <{ax}_location>", el)
+        fn = read_function(doc, fel[0])
+        if fn.kind == "constant":
+            pos[k] = fn.constant
+            continue
+        cname = _coord_of(doc, sk, el, f"socket_{ax}_coordinate")
+        info = sk.coordinates[cname]
+        if info.coupled_to is not None:
+            ind, composed = info.coupled_to, (lambda q, f=fn, g=info.coupler: f(g(q)))
+        else:
+            ind, composed = cname, fn
+        lo, hi = sk.coordinates[ind].range
+        coef, err = fit_quartic(composed, lo, hi)
+        jname = f"{site}_{ax}"
+        axis = np.zeros(3)
+        axis[k] = 1.0
+        carrier.joints.append(JointSpec(jname, "slide", axis, np.zeros(3), ind))
+        sk.dependents.append(DependentJoint(jname, ind, tuple(float(v) for v in coef), err, "m", doc.where(el)))
+        worst = max(worst, err)
+    if not carrier.joints:
+        sk.bodies[body].sites.append((site, b_from_f.apply(pos), 0.005, 3))
+        return
+    carrier.sites.append((site, pos, 0.005, 3))
+    sk.bodies[site + "_carrier"] = carrier
+    sk.bodies[body].children.append(carrier.name)
+    notes.append(f"MovingPathPoint {doc.where(el)}: site on carrier body {carrier.name!r} with "
+                 f"{len(carrier.joints)} coupled slide(s), quartic fit error {worst * 1e3:.3f} mm")
+
+
+def _wrap_objects(doc: OsimDocument, sk: Skeleton, notes: list) -> dict:
+    """name -> (body, geom attributes dict or None when dropped, side site (name, pos) or None)."""
+    out = {}
+    taken = set()
+    for body_el in doc.model.iter("Body"):
+        bname = body_el.get("name")
+        ws = body_el.find("WrapObjectSet")
+        objs = ws.find("objects") if ws is not None else None
+        for w in (objs if objs is not None else []):
+            name = w.get("name")
+            if text_of(w, "active", "true").lower() == "false":
+                notes.append(f"wrap object {doc.where(w)} inactive in OpenSim: not converted")
+                continue
+            x_from_w = Transform.from_osim(vec(doc, w, "translation", default=(0, 0, 0)),
+                                           vec(doc, w, "xyz_body_rotation", default=(0, 0, 0)))
+            gname = _unique(name, taken, bname)
+            q = _quat(x_from_w.rot)
+            attrs = {"name": gname, "pos": x_from_w.pos, "quat": q, "group": 3, "rgba": "0 0.8 0.8 0.3"}
+            if w.tag == "WrapCylinder":
+                r, length = float_of(doc, w, "radius"), float_of(doc, w, "length", 0.1)
+                attrs.update(type="cylinder", size=(r, length / 2))
+                notes.append(f"WrapCylinder {doc.where(w)}: MuJoCo wrap cylinder (infinite length; OpenSim's is "
+                             f"{length * 1e3:.0f} mm long)")
+            elif w.tag == "WrapSphere":
+                r = float_of(doc, w, "radius")
+                attrs.update(type="sphere", size=(r,))
+            elif w.tag == "WrapEllipsoid":
+                dims = vec(doc, w, "dimensions")
+                r = float(np.mean(dims))
+                attrs.update(type="sphere", size=(r,))
+                notes.append(f"WrapEllipsoid {doc.where(w)} (semi-axes {np.round(dims * 1e3, 1).tolist()} mm) "
+                             f"approximated by a sphere of radius {r * 1e3:.1f} mm")
+            else:
+                notes.append(f"wrap object {doc.where(w)} of type <{w.tag}> dropped (MuJoCo wraps cylinders and "
+                             "spheres only); muscles wrapping it run straight there")
+                out[name] = (bname, None, None)
+                continue
+            side = None
+            quadrant = (text_of(w, "quadrant", "all") or "all").lower()
+            if quadrant in ("+x", "-x", "+y", "-y", "x", "y") or (quadrant in ("+z", "-z") and w.tag != "WrapCylinder"):
+                axis = np.zeros(3)
+                axis["xyz".index(quadrant[-1])] = -1.0 if quadrant.startswith("-") else 1.0
+                side = (f"{gname}_side", x_from_w.apply(1.5 * r * axis))
+            out[name] = (bname, attrs, side)
+    return out
+
+
+def _quat(rot: np.ndarray) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    x, y, z, w = Rotation.from_matrix(rot).as_quat()
+    return np.array([w, x, y, z])
+
+
+def read_muscles(doc: OsimDocument, sk: Skeleton, notes: list) -> tuple[list[MuscleSpec], dict, list[str]]:
+    """Muscles (paths as sites on ``sk``'s bodies), the wrap objects, and the names of forces left out."""
+    forces = doc.model.find("ForceSet")
+    objects = forces.find("objects") if forces is not None else None
+    muscles, skipped = [], []
+    taken = {n for b in sk.bodies.values() for n, *_ in b.sites}
+    wraps = _wrap_objects(doc, sk, notes)
+    for f in (objects if objects is not None else []):
+        if not isinstance(f.tag, str):
+            continue
+        if f.find("GeometryPath") is None and not f.tag.endswith("Muscle"):
+            skipped.append(f"{f.tag} {f.get('name')}")
+            continue
+        if f.tag not in SUPPORTED_MUSCLES:
+            raise doc.error(f"unsupported muscle type <{f.tag}>; supported: {', '.join(SUPPORTED_MUSCLES)}", f)
+        name = f.get("name")
+        if text_of(f, "appliesForce", "true").lower() == "false" or text_of(f, "isDisabled", "false") == "true":
+            skipped.append(f"{f.tag} {name} (disabled)")
+            continue
+        tag, default = _PASSIVE_STRAIN[f.tag]
+        strain = default
+        for el in f.iter(tag):
+            strain = float(el.text)
+        m = MuscleSpec(name, f.tag, float_of(doc, f, "max_isometric_force"), float_of(doc, f, "optimal_fiber_length"),
+                       float_of(doc, f, "tendon_slack_length"), float_of(doc, f, "pennation_angle_at_optimal", 0.0),
+                       float_of(doc, f, "max_contraction_velocity", 10.0), 1.0 + strain)
+        if not (m.max_isometric_force > 0 and m.optimal_fiber_length > 0 and m.tendon_slack_length >= 0
+                and 0 <= m.pennation < np.pi / 2):
+            raise doc.error("muscle parameters out of range (F_max > 0, L_opt > 0, L_slack >= 0, 0 <= pennation "
+                            "< 90 deg)", f)
+        gp = f.find("GeometryPath")
+        pps = gp.find("PathPointSet") if gp is not None else None
+        pobjs = pps.find("objects") if pps is not None else None
+        points = [p for p in (pobjs if pobjs is not None else []) if isinstance(p.tag, str)]
+        if len(points) < 2:
+            raise doc.error("muscle path with fewer than 2 points", f)
+        for p in points:
+            if p.tag not in _POINT_TYPES:
+                raise doc.error(f"unsupported path point type <{p.tag}>; supported: {', '.join(_POINT_TYPES)}", p)
+            body, b_from_f = _point_frame(doc, sk, p)
+            site = _unique(p.get("name") or f"{name}-P{len(m.sites) + 1}", taken, name)
+            if p.tag == "MovingPathPoint":
+                _moving_point(doc, sk, p, body, b_from_f, site, notes)
+            else:
+                loc = vec(doc, p, "location")
+                sk.bodies[body].sites.append((site, b_from_f.apply(loc), 0.005, 3))
+                if p.tag == "ConditionalPathPoint":
+                    c = (text_of(p, "socket_coordinate") or text_of(p, "coordinate") or "?").rsplit("/", 1)[-1]
+                    rng = vec(doc, p, "range", 2, default=(np.nan, np.nan))
+                    notes.append(f"ConditionalPathPoint {doc.where(p)}: always active (OpenSim: only while {c} is "
+                                 f"in [{np.degrees(rng[0]):.1f}, {np.degrees(rng[1]):.1f}] deg)")
+            m.sites.append(site)
+        pws = gp.find("PathWrapSet")
+        wobjs = pws.find("objects") if pws is not None else None
+        for w in (wobjs if wobjs is not None else []):
+            wname = text_of(w, "wrap_object")
+            if wname not in wraps:
+                raise doc.error(f"path wraps over {wname!r}, which no body has", w)
+            rng = vec(doc, w, "range", 2, default=(-1, -1)).astype(int)
+            m.wrap_requests.append((wname, int(rng[0]), int(rng[1]), doc.where(w)))
+        muscles.append(m)
+    return muscles, wraps, skipped
+
+
+def read_markers(doc: OsimDocument, sk: Skeleton) -> int:
+    """MarkerSet markers as sites (group 5) on their bodies; returns how many."""
+    ms = doc.model.find("MarkerSet")
+    objs = ms.find("objects") if ms is not None else None
+    taken = {n for b in sk.bodies.values() for n, *_ in b.sites}
+    n = 0
+    for mk in (objs if objs is not None else []):
+        if mk.tag != "Marker":
+            continue
+        body, b_from_f = _point_frame(doc, sk, mk)
+        name = _unique(mk.get("name"), taken, "marker")
+        sk.bodies[body].sites.append((name, b_from_f.apply(vec(doc, mk, "location")), 0.01, 5))
+        n += 1
+    return n
