@@ -134,6 +134,7 @@ class Skeleton:
     notes: list                       # human-readable approximations / notes
     ground_joint: str
     pelvis: str
+    ground_coordinates: tuple = ()
 
 
 def fit_quartic(fn, lo: float, hi: float) -> tuple[np.ndarray, float]:
@@ -435,7 +436,8 @@ def read_skeleton(doc: OsimDocument) -> Skeleton:
             # dependent joint: fn of the coordinate, itself perhaps a function of an independent one
             if info.coupled_to is not None:
                 ind = info.coupled_to
-                composed = (lambda q, f=fn, g=info.coupler: f(g(q)))
+                def composed(q, f=fn, g=info.coupler):
+                    return f(g(q))
             else:
                 ind, composed = cname, fn
             lo, hi = coords[ind].range
@@ -475,4 +477,4 @@ def read_skeleton(doc: OsimDocument) -> Skeleton:
             flat_frames[key] = frames.resolve(key, "", doc.model)
         except Exception:  # noqa: BLE001 - unused offset frames that do not resolve are simply not offered
             pass
-    return Skeleton(bodies, coords, dependents, flat_frames, notes, gj.get("name"), pelvis)
+    return Skeleton(bodies, coords, dependents, flat_frames, notes, gj.get("name"), pelvis, tuple(gcoords))

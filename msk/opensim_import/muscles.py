@@ -14,7 +14,10 @@ norm force`` (Thelen ``FmaxMuscleStrain``, Millard ``strain_at_one_norm_force``,
 ``passive_fiber_strain_at_one_norm_force``; MuJoCo's ``fpmax = 1`` there); the active force-length,
 force-velocity and tendon curves are MuJoCo's own, not OpenSim's (reported).
 
-Path points: PathPoint -> a site; ConditionalPathPoint -> a plain site (always active; reported with its range);
+Path points: PathPoint -> a site; ConditionalPathPoint -> a plain site, always active, when it is active at
+its coordinate's neutral value (0, clipped into the range), else left out (MuJoCo paths cannot switch points; for
+Gait2392 this keeps the hamstring, gastrocnemius and iliopsoas via points and drops the deep-flexion quadriceps
+ones; reported);
 MovingPathPoint -> a site on a tiny-mass carrier body (child of the point's frame) with up to three slide joints
 whose values are quartic fits of the location functions of their coordinates (joint equalities, as the knee),
 so the path, its length and moment arms follow the moving point (the fit error is reported). WrapCylinder ->
@@ -217,6 +220,20 @@ def _quat(rot: np.ndarray) -> np.ndarray:
     return np.array([w, x, y, z])
 
 
+def _keep_conditional(doc: OsimDocument, sk: Skeleton, p: ET.Element, notes: list) -> bool:
+    c = (text_of(p, "socket_coordinate") or text_of(p, "coordinate") or "?").rsplit("/", 1)[-1]
+    if c not in sk.coordinates:
+        raise doc.error(f"conditional path point on coordinate {c!r}, not a model coordinate", p)
+    rng = vec(doc, p, "range", 2)
+    neutral = float(np.clip(0.0, *sk.coordinates[c].range))
+    kept = bool(rng[0] <= neutral <= rng[1])
+    notes.append(f"ConditionalPathPoint {doc.where(p)} (OpenSim: active while {c} is in "
+                 f"[{np.degrees(rng[0]):.1f}, {np.degrees(rng[1]):.1f}] deg): "
+                 + ("kept, always active" if kept else "left out, never active")
+                 + f" (it is {'' if kept else 'in'}active at {c} = {np.degrees(neutral):.0f} deg)")
+    return kept
+
+
 def read_muscles(doc: OsimDocument, sk: Skeleton, notes: list) -> tuple[list[MuscleSpec], dict, list[str]]:
     """Muscles (paths as sites on ``sk``'s bodies), the wrap objects, and the names of forces left out."""
     forces = doc.model.find("ForceSet")
@@ -257,17 +274,14 @@ def read_muscles(doc: OsimDocument, sk: Skeleton, notes: list) -> tuple[list[Mus
             if p.tag not in _POINT_TYPES:
                 raise doc.error(f"unsupported path point type <{p.tag}>; supported: {', '.join(_POINT_TYPES)}", p)
             body, b_from_f = _point_frame(doc, sk, p)
+            if p.tag == "ConditionalPathPoint" and not _keep_conditional(doc, sk, p, notes):
+                continue
             site = _unique(p.get("name") or f"{name}-P{len(m.sites) + 1}", taken, name)
             if p.tag == "MovingPathPoint":
                 _moving_point(doc, sk, p, body, b_from_f, site, notes)
             else:
                 loc = vec(doc, p, "location")
                 sk.bodies[body].sites.append((site, b_from_f.apply(loc), 0.005, 3))
-                if p.tag == "ConditionalPathPoint":
-                    c = (text_of(p, "socket_coordinate") or text_of(p, "coordinate") or "?").rsplit("/", 1)[-1]
-                    rng = vec(doc, p, "range", 2, default=(np.nan, np.nan))
-                    notes.append(f"ConditionalPathPoint {doc.where(p)}: always active (OpenSim: only while {c} is "
-                                 f"in [{np.degrees(rng[0]):.1f}, {np.degrees(rng[1]):.1f}] deg)")
             m.sites.append(site)
         pws = gp.find("PathWrapSet")
         wobjs = pws.find("objects") if pws is not None else None
