@@ -1,0 +1,308 @@
+"""``msk import-osim`` (msk.opensim_import): oracles on small inline .osim models (closed-form pendulum torque,
+spline couplings reproduced within the reported fit error, mass), the reference models (Gait2392 mass and mass
+centre, marker positions and moment arms against OpenSim's own), and bad input refused with nothing written."""
+
+from __future__ import annotations
+
+import warnings
+import xml.etree.ElementTree as ET
+
+import mujoco
+import numpy as np
+import pytest
+from opensim_child import opensim_or_child
+
+from msk.errors import MskError, OsimImportError
+from msk.model import model_from_xml
+from msk.opensim_import import ConversionReport, OsimImportWarning, convert_osim, import_osim_text, write_mjcf
+from msk.opensim_import.osim_xml import parse_osim_text, read_function
+
+G = 9.80665
+
+
+def _coord(name, lo=-3.0, hi=3.0):
+    return (f'<Coordinate name="{name}"><default_value>0</default_value><range>{lo} {hi}</range>'
+            "<clamped>true</clamped><locked>false</locked></Coordinate>")
+
+
+def _axis(name, axis, coord=None, fn='<Constant name="function"><value>0</value></Constant>'):
+    return (f'<TransformAxis name="{name}"><coordinates>{coord or ""}</coordinates><axis>{axis}</axis>{fn}'
+            "</TransformAxis>")
+
+
+_LIN = '<LinearFunction name="function"><coefficients>1 0</coefficients></LinearFunction>'
+GROUND_PELVIS = (
+    '<CustomJoint name="ground_pelvis"><socket_parent_frame>/ground</socket_parent_frame>'
+    "<socket_child_frame>/bodyset/pelvis</socket_child_frame><coordinates>"
+    + "".join(_coord(c) for c in ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty",
+                                  "pelvis_tz"))
+    + "</coordinates><SpatialTransform>"
+    + _axis("rotation1", "0 0 1", "pelvis_tilt", _LIN) + _axis("rotation2", "1 0 0", "pelvis_list", _LIN)
+    + _axis("rotation3", "0 1 0", "pelvis_rotation", _LIN) + _axis("translation1", "1 0 0", "pelvis_tx", _LIN)
+    + _axis("translation2", "0 1 0", "pelvis_ty", _LIN) + _axis("translation3", "0 0 1", "pelvis_tz", _LIN)
+    + "</SpatialTransform></CustomJoint>")
+
+
+def _body(name, mass, com="0 0 0", inertia="0.1 0.1 0.1 0 0 0"):
+    return (f'<Body name="{name}"><mass>{mass}</mass><mass_center>{com}</mass_center><inertia>{inertia}</inertia>'
+            "</Body>")
+
+
+def _osim(bodies, joints, forces="", extra=""):
+    return ('<?xml version="1.0"?>\n<OpenSimDocument Version="40000"><Model name="inline">'
+            "<gravity>0 -9.80665 0</gravity>"
+            f"<BodySet><objects>{bodies}</objects></BodySet><JointSet><objects>{GROUND_PELVIS}{joints}</objects>"
+            f"</JointSet><ForceSet><objects>{forces}</objects></ForceSet>{extra}</Model></OpenSimDocument>")
+
+
+PIN = ('<PinJoint name="swing"><socket_parent_frame>pelvis_offset</socket_parent_frame>'
+       "<socket_child_frame>link_offset</socket_child_frame><coordinates>" + _coord("swing_angle") + "</coordinates>"
+       '<frames><PhysicalOffsetFrame name="pelvis_offset"><socket_parent>/bodyset/pelvis</socket_parent>'
+       "<translation>0.1 -0.2 0.05</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame>"
+       '<PhysicalOffsetFrame name="link_offset"><socket_parent>/bodyset/link</socket_parent>'
+       "<translation>0 0 0</translation><orientation>0 0 0</orientation></PhysicalOffsetFrame></frames></PinJoint>")
+
+
+def _muscle(kind="Thelen2003Muscle", body="link", name="m1"):
+    return (f'<{kind} name="{name}"><GeometryPath name="path"><PathPointSet><objects>'
+            '<PathPoint name="p1"><socket_parent_frame>/bodyset/pelvis</socket_parent_frame>'
+            "<location>0.15 -0.1 0.05</location></PathPoint>"
+            f'<PathPoint name="p2"><socket_parent_frame>/bodyset/{body}</socket_parent_frame>'
+            "<location>0.05 -0.2 0</location></PathPoint></objects></PathPointSet></GeometryPath>"
+            "<max_isometric_force>1000</max_isometric_force><optimal_fiber_length>0.1</optimal_fiber_length>"
+            "<tendon_slack_length>0.05</tendon_slack_length><pennation_angle_at_optimal>0.3"
+            f"</pennation_angle_at_optimal></{kind}>")
+
+
+def _pendulum(mass=2.0, length=0.3, izz=0.04, forces=""):
+    return _osim(_body("pelvis", 10.0) + _body("link", mass, f"0 {-length} 0", f"0.03 0.03 {izz} 0 0 0"), PIN,
+                 forces)
+
+
+def test_pin_pendulum_inverse_dynamics_is_the_closed_form_torque():
+    mass, length, izz = 2.0, 0.3, 0.04
+    xml, report = import_osim_text(_pendulum(mass, length, izz))
+    mm = model_from_xml(xml)
+    assert mm.coordinate_names == ("swing_angle",)
+    assert report.mass == pytest.approx(12.0)
+    m = mm.model
+    d = mujoco.MjData(m)
+    j = mm.joint_id("swing_angle")
+    for theta, acc in ((0.4, 0.0), (-1.1, 2.5), (2.0, -1.0)):
+        d.qpos[:] = m.qpos0
+        d.qpos[m.jnt_qposadr[j]] = theta
+        d.qvel[:] = 0
+        d.qacc[:] = 0
+        d.qacc[m.jnt_dofadr[j]] = acc
+        mujoco.mj_inverse(m, d)
+        expected = (izz + mass * length**2) * acc + mass * G * length * np.sin(theta)
+        assert d.qfrc_inverse[m.jnt_dofadr[j]] == pytest.approx(expected, rel=1e-9, abs=1e-9)
+
+
+def test_root_is_upright_in_the_z_up_world_and_named_for_the_pipeline():
+    mm = model_from_xml(import_osim_text(_pendulum())[0])
+    m = mm.model
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    assert m.joint("root").type == mujoco.mjtJoint.mjJNT_FREE
+    assert m.body(int(m.joint("root").bodyid[0])).name == "Full Body"
+    # OpenSim's y-up is MuJoCo's z: the link's mass centre hangs 0.2 + 0.3 m below the pelvis origin
+    from msk.motion import WORLD_FROM_OPENSIM
+
+    link = mm.body_id("link")
+    np.testing.assert_allclose(d.xipos[link] - d.xpos[mm.body_id("pelvis")], WORLD_FROM_OPENSIM @ [0.1, -0.5, 0.05],
+                               atol=1e-12)
+    assert (d.xipos[link] - d.xpos[mm.body_id("pelvis")])[2] == pytest.approx(-0.5)
+    np.testing.assert_allclose(m.opt.gravity, [0, 0, -G])
+
+
+SPLINE = ('<SimmSpline name="function"><x>-2 -1 -0.5 0 0.5 1.5</x><y>0.01 0.02 0.0 -0.01 0.005 0.03</y>'
+          "</SimmSpline>")
+
+
+def _slider_knee(fn=SPLINE):
+    joint = ('<CustomJoint name="knee"><socket_parent_frame>/bodyset/pelvis</socket_parent_frame>'
+             "<socket_child_frame>/bodyset/link</socket_child_frame><coordinates>" + _coord("knee_angle", -2, 1.5)
+             + "</coordinates><SpatialTransform>" + _axis("rotation1", "0 0 1", "knee_angle", _LIN)
+             + _axis("rotation2", "1 0 0") + _axis("rotation3", "0 1 0")
+             + _axis("translation1", "1 0 0", "knee_angle", fn) + _axis("translation2", "0 1 0")
+             + _axis("translation3", "0 0 1") + "</SpatialTransform></CustomJoint>")
+    return _osim(_body("pelvis", 10.0) + _body("link", 2.0, "0 -0.3 0"), joint)
+
+
+def test_spline_translation_is_a_coupled_joint_whose_quartic_is_within_the_reported_error():
+    text = _slider_knee()
+    xml, report = import_osim_text(text)
+    mm = model_from_xml(xml)
+    assert mm.coordinate_names == ("knee_angle",)
+    (dep,) = report.dependents
+    assert dep.joint in mm.dependent_names and dep.independent == "knee_angle" and dep.unit == "m"
+    doc = parse_osim_text(text)
+    spline = read_function(doc, next(doc.model.iter("SimmSpline")))
+    x = np.linspace(-2, 1.5, 1001)
+    fitted = mm.dependent(x[:, None])[:, 0]
+    err = np.abs(fitted - spline(x)).max()
+    assert err <= dep.max_fit_error * 1.05 + 1e-12   # the reported error holds between the fit's samples too
+    assert 0 < dep.max_fit_error < 6e-3   # a wiggly 6-knot spline: a quartic is ~5 mm off
+    np.testing.assert_allclose(spline(np.array([-2, -1, -0.5, 0, 0.5, 1.5])), [0.01, 0.02, 0.0, -0.01, 0.005, 0.03],
+                               atol=1e-15)  # the spline interpolates its knots
+
+
+def test_simm_spline_and_polynomial_match_opensim(request):
+    osim = opensim_or_child(request)
+    if osim is None:
+        return
+    doc = parse_osim_text(_slider_knee())
+    ours = read_function(doc, next(doc.model.iter("SimmSpline")))
+    theirs = osim.SimmSpline()
+    for xv, yv in zip([-2, -1, -0.5, 0, 0.5, 1.5], [0.01, 0.02, 0.0, -0.01, 0.005, 0.03], strict=True):
+        theirs.addPoint(xv, yv)
+    for q in np.linspace(-2.5, 2.0, 37):
+        assert float(ours(np.array([q]))[0]) == pytest.approx(theirs.calcValue(osim.Vector(1, float(q))), abs=1e-12)
+    poly = read_function(parse_osim_text(_slider_knee(
+        '<PolynomialFunction name="function"><coefficients>0.5 -0.2 0.1</coefficients></PolynomialFunction>')),
+        ET.fromstring('<PolynomialFunction><coefficients>0.5 -0.2 0.1</coefficients></PolynomialFunction>'))
+    theirs = osim.PolynomialFunction(osim.Vector([0.5, -0.2, 0.1]))
+    for q in (-1.0, 0.3, 2.0):
+        assert float(poly(np.array([q]))[0]) == pytest.approx(theirs.calcValue(osim.Vector(1, q)), abs=1e-12)
+
+
+def test_muscle_parameters_map_onto_mujoco_lengthrange_with_pennation():
+    xml, report = import_osim_text(_pendulum(forces=_muscle()))
+    mm = model_from_xml(xml)
+    m = mm.model
+    i = mm.muscle_id("m1")
+    lr0, lr1 = m.actuator_lengthrange[i]
+    r0, r1 = m.actuator_gainprm[i, :2]
+    l0 = (lr1 - lr0) / (r1 - r0)
+    assert l0 == pytest.approx(0.1 * np.cos(0.3), rel=1e-9)
+    assert lr0 - r0 * l0 == pytest.approx(0.05, rel=1e-9)          # tendon slack length
+    assert m.actuator_gainprm[i, 2] == pytest.approx(1000 * np.cos(0.3), rel=1e-9)
+    assert report.muscles == ("m1",)
+    assert report.coordinates_without_muscles == ()
+
+
+@pytest.mark.parametrize("case, needle", [
+    ("joint", "unsupported joint type <BallJoint>"),
+    ("muscle", "unsupported muscle type <RigidTendonMuscle>"),
+    ("body", "path point on body 'nowhere'"),
+    ("not_osim", "not an OpenSim model"),
+    ("laughs", "declares an entity"),
+    ("malformed", "not well-formed XML"),
+])
+def test_bad_input_is_refused_naming_the_element_and_nothing_is_written(tmp_path, case, needle):
+    if case == "joint":
+        text = _pendulum().replace("<PinJoint", "<BallJoint").replace("</PinJoint>", "</BallJoint>")
+    elif case == "muscle":
+        text = _pendulum(forces=_muscle("RigidTendonMuscle"))
+    elif case == "body":
+        text = _pendulum(forces=_muscle(body="nowhere"))
+    elif case == "not_osim":
+        text = '<?xml version="1.0"?><mujoco model="x"><worldbody/></mujoco>'
+    elif case == "laughs":
+        ents = "".join(f"<!ENTITY lol{k} \"{(f'&lol{k - 1};') * 10}\">" for k in range(1, 10))
+        text = ('<?xml version="1.0"?><!DOCTYPE lolz [<!ENTITY lol0 "lol">' + ents + "]>"
+                "<OpenSimDocument Version=\"40000\"><Model name=\"&lol9;\"/></OpenSimDocument>")
+    else:
+        text = _pendulum()[:-30]
+    src, out = tmp_path / "bad.osim", tmp_path / "out" / "model.xml"
+    src.write_text(text)
+    with pytest.raises(OsimImportError) as info:
+        write_mjcf(src, out, report_md=tmp_path / "report.md")
+    assert needle in str(info.value) and str(src) in str(info.value)
+    assert isinstance(info.value, MskError)
+    assert not out.exists() and not (tmp_path / "report.md").exists()
+    assert list(tmp_path.iterdir()) == [src]
+    if case in ("joint", "muscle", "body"):
+        assert "objects/" in str(info.value)       # the element path names where it is
+
+
+def test_write_mjcf_writes_a_model_the_pipeline_reads(tmp_path):
+    src = tmp_path / "pendulum.osim"
+    src.write_text(_pendulum(forces=_muscle()))
+    report = write_mjcf(src, tmp_path / "pendulum.xml", report_md=tmp_path / "pendulum.md")
+    assert isinstance(report, ConversionReport)
+    mm = model_from_xml((tmp_path / "pendulum.xml").read_text())
+    assert mm.muscle_names == ("m1",)
+    assert "# OpenSim import: inline" in (tmp_path / "pendulum.md").read_text()
+
+
+# ------------------------------------------------------------------------------------------ reference models
+def _convert_quiet(path):
+    with pytest.warns(OsimImportWarning, match="visual mesh"):
+        return convert_osim(path)
+
+
+@pytest.fixture(scope="module")
+def gait2392(reference_dir):
+    path = reference_dir / "subject01_walk" / "gait2392_subject01.osim"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", OsimImportWarning)
+        xml, report = convert_osim(path)
+    return path, xml, report
+
+
+@pytest.mark.reference
+def test_gait2392_mass_coordinates_and_knee_coupling(gait2392):
+    path, xml, report = gait2392
+    total = sum(float(b.find("mass").text) for b in ET.parse(path).getroot().iter("Body"))
+    mm = model_from_xml(xml)
+    assert mm.mass == pytest.approx(total, abs=1e-4)          # carriers of moving points weigh 1e-6 kg each
+    assert len(mm.muscle_names) == 92
+    assert {"hip_flexion_r", "knee_angle_r", "lumbar_extension"} <= set(mm.coordinate_names)
+    assert "knee_angle_translation1_r" in mm.dependent_names
+    assert "hip_r" in mm.analysis.reaction and "knee_r" in mm.analysis.reaction
+    assert report.max_fit_error < 2e-3
+
+
+@pytest.mark.reference
+def test_every_reference_model_imports_with_one_warning(reference_dir):
+    for rel in ("moco_walk/subject_walk_scaled.osim", "rajagopal2016/Rajagopal2016.osim"):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            xml, report = convert_osim(reference_dir / rel)
+        assert [type(w.message) for w in caught] == [OsimImportWarning]
+        mm = model_from_xml(xml)
+        assert len(mm.muscle_names) == 80 and "knee_r" in mm.analysis.reaction
+        assert any("WrapCylinder" in a for a in report.approximations)
+
+
+@pytest.mark.reference
+def test_gait2392_markers_mass_centre_and_hip_moment_arms_match_opensim(request, gait2392):
+    osim = opensim_or_child(request)
+    if osim is None:
+        return
+    from msk.opensim_import.compare import compare_paths
+
+    path, xml, report = gait2392
+    paths = compare_paths(path, xml, n_values=5)
+    assert paths.marker_error_m < 1e-3            # the knee's quartic translations (<= 0.35 mm) dominate
+    conditional = {a.split("[name=")[3].split("]")[0] for a in report.approximations
+                   if a.startswith("ConditionalPathPoint")}
+    hip = [e for e in paths.errors if e.coordinate.startswith("hip") and e.muscle not in conditional]
+    assert len(hip) > 100
+    assert max(e.moment_arm_m for e in hip) < 3e-3
+    # mass centre at OpenSim's default pose
+    model = osim.Model(str(path))
+    state = model.initSystem()
+    com = model.calcMassCenterPosition(state)
+    mm = model_from_xml(xml)
+    m = mm.model
+    d = mujoco.MjData(m)
+    coords = model.getCoordinateSet()
+    values = {coords.get(i).getName(): coords.get(i).getValue(state) for i in range(coords.getSize())}
+    from scipy.spatial.transform import Rotation
+
+    from msk.io.convert import opensim_pelvis_rotation
+    from msk.motion import WORLD_FROM_OPENSIM
+
+    rot = WORLD_FROM_OPENSIM @ opensim_pelvis_rotation(*(np.array([values[c]]) for c in
+                                                          ("pelvis_tilt", "pelvis_list", "pelvis_rotation")))[0]
+    pos = WORLD_FROM_OPENSIM @ np.array([values[c] for c in ("pelvis_tx", "pelvis_ty", "pelvis_tz")])
+    x, y, z, w = Rotation.from_matrix(rot).as_quat()
+    q = mm.full_qpos(np.r_[pos, w, x, y, z][None], np.array([[values[c] for c in mm.coordinate_names]]))[0]
+    d.qpos[:] = q
+    mujoco.mj_kinematics(m, d)
+    mujoco.mj_comPos(m, d)
+    np.testing.assert_allclose(d.subtree_com[0], WORLD_FROM_OPENSIM @ np.array([com.get(k) for k in range(3)]),
+                               atol=5e-4)
