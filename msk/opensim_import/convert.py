@@ -93,8 +93,9 @@ def _mjcf(name: str, gravity, sk: Skeleton, muscles: list[MuscleSpec], paths: di
                 else:
                     ET.SubElement(sp, "geom", geom=e.name, **({"sidesite": e.sidesite} if e.sidesite else {}))
             ET.SubElement(act, "muscle", name=m.name, tendon=m.name, force=f"{m.force:.12g}",
-                          lengthrange=_f(m.lengthrange), range=_f(MUSCLE_RANGE), lmin="0.5", lmax=f"{m.lmax:.6g}",
-                          vmax=f"{m.vmax:.6g}", fpmax="1", fvmax="1.4", ctrllimited="true", ctrlrange="0 1")
+                          lengthrange=_f(m.lengthrange), range=_f(MUSCLE_RANGE), lmin=f"{m.lmin:.6g}",
+                          lmax=f"{m.lmax:.6g}", vmax=f"{m.vmax:.6g}", fpmax=f"{m.fpmax:.6g}", fvmax="1.4",
+                          ctrllimited="true", ctrlrange="0 1")
     ET.indent(root)
     return ET.tostring(root, encoding="unicode") + "\n"
 

@@ -9,10 +9,11 @@ projected on the tendon, ``L0 = L_opt cos(alpha_opt)``, and ``lengthrange = L_sl
 peak force is the along-tendon force at optimum, ``force = F_max cos(alpha_opt)``. (MyoLeg's conversion of
 Rajagopal 2016 uses ``L0 = L_opt`` and ``force = F_max``, i.e. it ignores pennation: the tendon slack lengths agree,
 L0 differs by cos(alpha_opt), under 3 % for most hip muscles.) ``vmax`` is OpenSim's
-``max_contraction_velocity`` [L_opt/s]; the passive curve reaches F_max at ``lmax = 1 + passive strain at one
-norm force`` (Thelen ``FmaxMuscleStrain``, Millard ``strain_at_one_norm_force``, DeGroote
-``passive_fiber_strain_at_one_norm_force``; MuJoCo's ``fpmax = 1`` there); the active force-length,
-force-velocity and tendon curves are MuJoCo's own, not OpenSim's (reported).
+``max_contraction_velocity`` [L_opt/s]. MuJoCo's curve shapes are its own; their widths are set from OpenSim's:
+``lmin``/``lmax`` put MuJoCo's half-force lengths of the active force-length curve where OpenSim's are (Thelen:
+``1 +- sqrt(KshapeActive ln 2)``; Millard / DeGroote: 0.47-1.8), and ``fpmax`` makes the passive force F_max at
+OpenSim's strain at one normalised force (Thelen ``FmaxMuscleStrain``, Millard ``strain_at_one_norm_force``,
+DeGroote ``passive_fiber_strain_at_one_norm_force``). The tendon is inelastic (reported).
 
 Path points: PathPoint -> a site; ConditionalPathPoint -> a plain site, always active, when it is active at
 its coordinate's neutral value (0, clipped into the range), else left out (MuJoCo paths cannot switch points; for
@@ -70,6 +71,8 @@ class MuscleSpec:
     pennation: float
     vmax: float
     lmax: float
+    lmin: float = 0.5
+    fpmax: float = 1.0
     path: list = field(default_factory=list)
     wrap_requests: list = field(default_factory=list)   # (wrap name, first, last point index 1-based or -1)
     sites: list = field(default_factory=list)           # site names in order
@@ -220,6 +223,30 @@ def _quat(rot: np.ndarray) -> np.ndarray:
     return np.array([w, x, y, z])
 
 
+def _mujoco_passive(length: float, lmax: float) -> float:
+    """MuJoCo's passive force-length curve (``mju_muscleBias``) at normalised ``length`` for fpmax = 1."""
+    b = 0.5 * (1.0 + lmax)
+    if length <= 1.0:
+        return 0.0
+    if length <= b:
+        return 0.25 * ((length - 1.0) / (b - 1.0)) ** 3
+    return 0.25 + 0.75 * (length - b) / (b - 1.0)
+
+
+def _active_width(f: ET.Element) -> tuple[float, float]:
+    """(lmin, lmax) of MuJoCo's active force-length curve giving half force where OpenSim's curve does: Thelen's
+    Gaussian exp(-(l-1)^2 / KshapeActive) is half at 1 +- sqrt(KshapeActive ln 2) and MuJoCo's is half midway
+    between 1 and lmin / lmax; Millard's / DeGroote's curves span about 0.47-1.8 optimal lengths."""
+    if f.tag == "Thelen2003Muscle":
+        k = 0.45
+        for el in f.iter("KshapeActive"):
+            k = float(el.text)
+        half = float(np.sqrt(k * np.log(2.0)))
+        lmin = max(0.05, 1.0 - 2.0 * half)
+        return lmin, 2.0 - lmin
+    return 0.47, 1.8
+
+
 def _keep_conditional(doc: OsimDocument, sk: Skeleton, p: ET.Element, notes: list) -> bool:
     c = (text_of(p, "socket_coordinate") or text_of(p, "coordinate") or "?").rsplit("/", 1)[-1]
     if c not in sk.coordinates:
@@ -257,9 +284,11 @@ def read_muscles(doc: OsimDocument, sk: Skeleton, notes: list) -> tuple[list[Mus
         strain = default
         for el in f.iter(tag):
             strain = float(el.text)
+        lmin, lmax = _active_width(f)
         m = MuscleSpec(name, f.tag, float_of(doc, f, "max_isometric_force"), float_of(doc, f, "optimal_fiber_length"),
                        float_of(doc, f, "tendon_slack_length"), float_of(doc, f, "pennation_angle_at_optimal", 0.0),
-                       float_of(doc, f, "max_contraction_velocity", 10.0), 1.0 + strain)
+                       float_of(doc, f, "max_contraction_velocity", 10.0), lmax, lmin,
+                       1.0 / _mujoco_passive(1.0 + strain, lmax))
         if not (m.max_isometric_force > 0 and m.optimal_fiber_length > 0 and m.tendon_slack_length >= 0
                 and 0 <= m.pennation < np.pi / 2):
             raise doc.error("muscle parameters out of range (F_max > 0, L_opt > 0, L_slack >= 0, 0 <= pennation "

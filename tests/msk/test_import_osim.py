@@ -148,25 +148,6 @@ def test_spline_translation_is_a_coupled_joint_whose_quartic_is_within_the_repor
                                atol=1e-15)  # the spline interpolates its knots
 
 
-def test_simm_spline_and_polynomial_match_opensim(request):
-    osim = opensim_or_child(request)
-    if osim is None:
-        return
-    doc = parse_osim_text(_slider_knee())
-    ours = read_function(doc, next(doc.model.iter("SimmSpline")))
-    theirs = osim.SimmSpline()
-    for xv, yv in zip([-2, -1, -0.5, 0, 0.5, 1.5], [0.01, 0.02, 0.0, -0.01, 0.005, 0.03], strict=True):
-        theirs.addPoint(xv, yv)
-    for q in np.linspace(-2.5, 2.0, 37):
-        assert float(ours(np.array([q]))[0]) == pytest.approx(theirs.calcValue(osim.Vector(1, float(q))), abs=1e-12)
-    poly = read_function(parse_osim_text(_slider_knee(
-        '<PolynomialFunction name="function"><coefficients>0.5 -0.2 0.1</coefficients></PolynomialFunction>')),
-        ET.fromstring('<PolynomialFunction><coefficients>0.5 -0.2 0.1</coefficients></PolynomialFunction>'))
-    theirs = osim.PolynomialFunction(osim.Vector([0.5, -0.2, 0.1]))
-    for q in (-1.0, 0.3, 2.0):
-        assert float(poly(np.array([q]))[0]) == pytest.approx(theirs.calcValue(osim.Vector(1, q)), abs=1e-12)
-
-
 def test_muscle_parameters_map_onto_mujoco_lengthrange_with_pennation():
     xml, report = import_osim_text(_pendulum(forces=_muscle()))
     mm = model_from_xml(xml)
@@ -265,6 +246,57 @@ def test_every_reference_model_imports_with_one_warning(reference_dir):
         mm = model_from_xml(xml)
         assert len(mm.muscle_names) == 80 and "knee_r" in mm.analysis.reaction
         assert any("WrapCylinder" in a for a in report.approximations)
+
+
+@pytest.mark.reference
+def test_simulate_runs_on_the_imported_gait2392_and_meets_opensim_at_the_first_stance_peak(reference_dir, gait2392):
+    """The first hip-force peak of subject01's right stance against OpenSim's own SO + JointReaction on the same
+    model (README caveat: OpenSim's file used the uncorrected torque file, stance peaks within 1.6 %). The second
+    peak is ~18 % low (muscle curves, rigid tendons, conditional via points: see the conversion report)."""
+    from msk.io.convert import load_opensim_motion
+    from msk.io.opensim import read_opensim_table
+    from msk.pipeline import simulate
+
+    _path, xml, _report = gait2392
+    mm = model_from_xml(xml)
+    m = mm.model
+    walk = reference_dir / "subject01_walk"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        motion = load_opensim_motion(
+            walk / "subject01_walk1_ik.mot", walk / "subject01_walk1_grf_jr_tutorial.mot",
+            walk / "foot_floor_loads_jr_tutorial.xml", model_coordinates=mm.coordinate_names,
+            model_bodies=tuple(m.body(b).name for b in range(1, m.nbody)), filter_kinematics_hz=6.0,
+            coordinate_ranges={c: tuple(m.jnt_range[mm.joint_id(c)]) for c in mm.coordinate_names})
+    res = simulate(motion, model=mm, side="r", window=(0.6, 1.02))
+    assert res.failed_frames == ()
+    assert np.abs(res.reserves).max() < 1.0
+    ref = read_opensim_table(walk / "opensim_gait2392_JointReaction_ReactionLoads.sto")
+    cols = [ref.labels.index(f"hip_r_on_femur_r_in_femur_r_f{a}") for a in "xyz"]
+    k = (ref.time >= 0.618) & (ref.time <= 1.0135)
+    peak_os = np.linalg.norm(ref.data[k][:, cols], axis=1).max()
+    peak = res.hip.magnitude[(res.time >= 0.618) & (res.time <= 1.0135)].max()
+    assert peak == pytest.approx(peak_os, rel=0.05)
+
+
+# OpenSim runs last in this file: once imported in-process it breaks casadi (tests/msk/opensim_child.py)
+def test_simm_spline_and_polynomial_match_opensim(request):
+    osim = opensim_or_child(request)
+    if osim is None:
+        return
+    doc = parse_osim_text(_slider_knee())
+    ours = read_function(doc, next(doc.model.iter("SimmSpline")))
+    theirs = osim.SimmSpline()
+    for xv, yv in zip([-2, -1, -0.5, 0, 0.5, 1.5], [0.01, 0.02, 0.0, -0.01, 0.005, 0.03], strict=True):
+        theirs.addPoint(xv, yv)
+    for q in np.linspace(-2.5, 2.0, 37):
+        assert float(ours(np.array([q]))[0]) == pytest.approx(theirs.calcValue(osim.Vector(1, float(q))), abs=1e-12)
+    poly = read_function(parse_osim_text(_slider_knee(
+        '<PolynomialFunction name="function"><coefficients>0.5 -0.2 0.1</coefficients></PolynomialFunction>')),
+        ET.fromstring('<PolynomialFunction><coefficients>0.5 -0.2 0.1</coefficients></PolynomialFunction>'))
+    theirs = osim.PolynomialFunction(osim.Vector([0.5, -0.2, 0.1]))
+    for q in (-1.0, 0.3, 2.0):
+        assert float(poly(np.array([q]))[0]) == pytest.approx(theirs.calcValue(osim.Vector(1, q)), abs=1e-12)
 
 
 @pytest.mark.reference
