@@ -19,9 +19,11 @@ import numpy as np
 
 RIGHT_STANCE = (0.618, 1.409)
 CYCLE = (0.618, 1.852)
+KINEMATICS = "subject01_walk1_ik.mot"
 
 
-def run(reference: Path, *, filter_hz: float | None = 6.0, out=sys.stdout) -> dict:
+def run(reference: Path, *, filter_hz: float | None = 6.0, kinematics: str = KINEMATICS, in_degrees: bool | None = None,
+        out=sys.stdout) -> dict:
     from msk.io.convert import load_opensim_motion
     from msk.io.opensim import read_opensim_table
     from msk.model import model_from_xml
@@ -40,9 +42,10 @@ def run(reference: Path, *, filter_hz: float | None = 6.0, out=sys.stdout) -> di
     bodies = tuple(m.body(b).name for b in range(1, m.nbody))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        motion = load_opensim_motion(walk / "subject01_walk1_ik.mot", walk / "subject01_walk1_grf_jr_tutorial.mot",
+        motion = load_opensim_motion(walk / kinematics, walk / "subject01_walk1_grf_jr_tutorial.mot",
                                      walk / "foot_floor_loads_jr_tutorial.xml", model_coordinates=mm.coordinate_names,
-                                     model_bodies=bodies, coordinate_ranges=ranges, filter_kinematics_hz=filter_hz)
+                                     model_bodies=bodies, coordinate_ranges=ranges, filter_kinematics_hz=filter_hz,
+                                     in_degrees=in_degrees)
     tic = time.perf_counter()
     res = simulate(motion, model=mm, side="r", window=(0.5, 2.0))
     t_sim = time.perf_counter() - tic
@@ -66,6 +69,13 @@ def run(reference: Path, *, filter_hz: float | None = 6.0, out=sys.stdout) -> di
     for label, (a, b, rel) in rows.items():
         print(f"{label}: imported Gait2392 {a:.3f} BW, OpenSim {b:.3f} BW, difference {100 * rel:+.1f} %", file=out)
     print(f"RMS difference over the cycle: {rms:.3f} BW ({100 * rms_rel:.1f} % of OpenSim's RMS)", file=out)
+    k = (ref.time >= RIGHT_STANCE[0]) & (ref.time <= RIGHT_STANCE[1])
+    rms_st = float(np.sqrt(np.mean((f_ours[k] - f_os[k]) ** 2)))
+    print(f"RMS difference over the right stance: {rms_st:.3f} BW "
+          f"({100 * rms_st / float(np.sqrt(np.mean(f_os[k] ** 2))):.1f} % of OpenSim's RMS)", file=out)
+    for t in np.arange(0.62, 1.86, 0.06):
+        j = int(np.argmin(np.abs(ref.time - t)))
+        print(f"  t {ref.time[j]:.2f} s: ours {f_ours[j]:.2f} BW, OpenSim {f_os[j]:.2f} BW", file=out)
     worst = np.argsort(-np.nanmax(np.abs(res.reserves), axis=0))[:4]
     print("largest reserves: " + ", ".join(f"{mm.coordinate_names[i]} {np.nanmax(np.abs(res.reserves[:, i])):.1f} N m"
                                            for i in worst), file=out)
@@ -77,9 +87,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--reference", type=Path, default=Path(__file__).resolve().parents[1].parent / "shared" /
                     "reference")
-    ap.add_argument("--filter-hz", type=float, default=6.0)
+    ap.add_argument("--filter-hz", type=float, default=6.0, help="kinematics low-pass [Hz]; 0: none")
+    ap.add_argument("--rra", action="store_true",
+                    help="use the RRA-adjusted subject01_walk1_Kinematics.sto (degrees despite its header)")
     args = ap.parse_args()
-    run(args.reference, filter_hz=args.filter_hz)
+    if args.rra:
+        run(args.reference, filter_hz=args.filter_hz or None, kinematics="subject01_walk1_Kinematics.sto",
+            in_degrees=True)
+    else:
+        run(args.reference, filter_hz=args.filter_hz or None)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """Muscle paths and markers of an imported MJCF against OpenSim's own, on a grid of poses.
 
-Grid: for each independent coordinate c, ``n_values`` values evenly over its range with every other coordinate at
+Grid: for each independent coordinate c, ``n_values`` values evenly over its range (2.5 % inside its ends) with every other coordinate at
 0 (clipped into its range), coupled OpenSim coordinates (e.g. ``knee_angle_r_beta``) on their coupler functions,
 the pelvis at the origin. On each pose: the path length of every muscle and, for every muscle crossing c (path
 sites both inside and outside the subtree of c's joint body), its moment arm about c: MuJoCo's
@@ -21,6 +21,7 @@ import mujoco
 import numpy as np
 
 from .bodies_joints import read_skeleton
+from .convert import GRID_INSET
 from .osim_xml import parse_osim
 from .report import MuscleCoordinateError, PathComparison
 
@@ -39,7 +40,7 @@ def pose_grid(osim_path, coordinates: tuple[str, ...], n_values: int = 5):
     poses = []
     for c in coordinates:
         lo, hi = sk.coordinates[c].range
-        for v in np.linspace(lo, hi, n_values):
+        for v in np.linspace(lo + GRID_INSET * (hi - lo), hi - GRID_INSET * (hi - lo), n_values):
             pose = dict(base)
             pose[c] = float(v)
             for n, info in sk.coordinates.items():
@@ -108,7 +109,8 @@ def compare_paths(osim_path, xml: str, *, n_values: int = 5) -> PathComparison:
         coords = np.array([pose.get(n, 0.0) for n in mm.coordinate_names])
         d.qpos[:] = mm.full_qpos(root[None], coords[None])[0]
         d.qvel[:] = 0
-        mujoco.mj_forward(m, d)
+        for stage in (mujoco.mj_kinematics, mujoco.mj_comPos, mujoco.mj_tendon, mujoco.mj_transmission):
+            stage(m, d)
         g = mm.coupling_matrix(coords[None])[0]
         arms = -(g.T @ muscle_lengths_jacobian(m, d).T)[6:]          # (n_coord, n_muscle)
         lengths = np.array(d.actuator_length)

@@ -114,6 +114,14 @@ def reference_qpos(m: mujoco.MjModel, sk: Skeleton) -> np.ndarray:
     return q
 
 
+def _rigid_body(model: mujoco.MjModel, b: int) -> int:
+    """The body ``b`` moves with: itself, or the first ancestor with a joint (carriers of moving points have joints
+    of their own and count as themselves)."""
+    while b > 0 and model.body_jntnum[b] == 0:
+        b = int(model.body_parentid[b])
+    return b
+
+
 def _seg_dist(p, a, b) -> float:
     ab = b - a
     t = np.clip(np.dot(p - a, ab) / max(np.dot(ab, ab), 1e-18), 0.0, 1.0)
@@ -140,9 +148,11 @@ def _place_wraps(doc: OsimDocument, sk: Skeleton, muscles: list[MuscleSpec], wra
     data = mujoco.MjData(model)
     data.qpos[:] = reference_qpos(model, sk)
     mujoco.mj_kinematics(model, data)
-    paths = {}
+    paths, sbody = {}, {}
     for m in muscles:
-        pts = [data.site_xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, s)] for s in m.sites]
+        sid = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, s) for s in m.sites]
+        pts = [data.site_xpos[i] for i in sid]
+        sbody[m.name] = [_rigid_body(model, int(model.site_bodyid[i])) for i in sid]
         chosen = {}
         for wname, first, last, where in m.wrap_requests:
             body, attrs, side = wraps[wname]
@@ -153,7 +163,11 @@ def _place_wraps(doc: OsimDocument, sk: Skeleton, muscles: list[MuscleSpec], wra
             lo = 0 if first < 1 else first - 1
             hi = len(pts) - 1 if last < 1 else min(last - 1, len(pts) - 1)
             segs = [i for i in range(lo, max(hi, lo + 1)) if i + 1 < len(pts)]
-            best = min(segs, key=lambda i: _seg_dist(centre, pts[i], pts[i + 1]))
+            # prefer the segments leaving the wrap's body (one end on it, the other on another body): the only
+            # ones that move relative to the wrap surface
+            wb = _rigid_body(model, int(model.geom_bodyid[g]))
+            leaving = [i for i in segs if (sbody[m.name][i] == wb) != (sbody[m.name][i + 1] == wb)]
+            best = min(leaving or segs, key=lambda i: _seg_dist(centre, pts[i], pts[i + 1]))
             if best in chosen:
                 notes.append(f"{where}: wrap {wname!r} dropped: MuJoCo allows one wrap geom between two path "
                              f"points and segment {best + 1}-{best + 2} already wraps {chosen[best][0]!r}")
@@ -165,6 +179,96 @@ def _place_wraps(doc: OsimDocument, sk: Skeleton, muscles: list[MuscleSpec], wra
             if i in chosen:
                 path.append(PathElement("geom", chosen[i][1], chosen[i][2]))
         paths[m.name] = path
+    return _check_side_sites(sk, muscles, paths, wraps, name, gravity, notes)
+
+
+#: pose grids stay this fraction of each range inside its ends (a range end can be a gimbal lock: Gait2392's
+#: lumbar_bending at -90 deg aligns lumbar_rotation's axis with lumbar_extension's)
+GRID_INSET = 0.025
+
+
+def _grid_qpos(m: mujoco.MjModel, sk: Skeleton, n_values: int = 5) -> np.ndarray:
+    """qpos of a pose grid: each independent coordinate at ``n_values`` values over its range, the others at the
+    reference pose (:func:`reference_qpos`), the dependent joints on their polynomials."""
+    base = reference_qpos(m, sk)
+    out = []
+    deps = [(m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, d.joint)],
+             m.jnt_qposadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, d.independent)], d.coef)
+            for d in sk.dependents]
+    for name, info in sk.coordinates.items():
+        j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if j < 0 or info.coupled_to is not None:
+            continue
+        lo, hi = info.range
+        for v in np.linspace(lo + GRID_INSET * (hi - lo), hi - GRID_INSET * (hi - lo), n_values):
+            q = base.copy()
+            q[m.jnt_qposadr[j]] = v
+            for dq, iq, coef in deps:
+                q[dq] = np.polynomial.polynomial.polyval(q[iq], coef)
+            out.append(q)
+    return np.array(out)
+
+
+def _lengths(xml: str, sk: Skeleton) -> np.ndarray:
+    m = mujoco.MjModel.from_xml_string(xml)
+    d = mujoco.MjData(m)
+    out = []
+    for q in _grid_qpos(m, sk):
+        d.qpos[:] = q
+        mujoco.mj_kinematics(m, d)
+        mujoco.mj_comPos(m, d)
+        mujoco.mj_tendon(m, d)
+        out.append(np.array(d.ten_length))
+    return np.array(out)
+
+
+def _check_side_sites(sk, muscles, paths, wraps, name, gravity, notes) -> dict:
+    """Turn or drop side sites that make MuJoCo's (infinitely long) cylinder take the long way round.
+
+    OpenSim's quadrant and MuJoCo's side site agree while the straight line meets the finite cylinder; past its
+    ends MuJoCo still wraps and, with a side site on the quadrant axis, may go round the far side (a path ~pi radii
+    too long). On a pose grid (5 values per coordinate) a side site is kept where no muscle using it is ever more
+    than 2 radii longer than with no side sites at all; else it is turned 45 deg either way within its quadrant's
+    half plane (the first that passes), else dropped (MuJoCo then wraps on the shorter side, as OpenSim's quadrant
+    ``all``). Each change is reported."""
+    sided = {e.name: e.sidesite for v in paths.values() for e in v if e.sidesite}
+    if not sided:
+        return paths
+    by_geom = {attrs["name"]: (body, side) for body, attrs, side in wraps.values() if attrs is not None and side}
+    users = {g: [i for i, m in enumerate(muscles) if any(e.name == g for e in paths[m.name])] for g in sided}
+    bare = {k: [PathElement(e.kind, e.name) for e in v] for k, v in paths.items()}
+    without = _lengths(_mjcf(name, gravity, sk, muscles, bare), sk)
+
+    def set_angle(geom: str, angle_deg: float) -> None:
+        body, (site, _pos, x_from_w, r, axis) = by_geom[geom]
+        c, s_ = np.cos(np.radians(angle_deg)), np.sin(np.radians(angle_deg))
+        turned = np.array([[c, -s_, 0], [s_, c, 0], [0, 0, 1]]) @ axis
+        sites = sk.bodies[body].sites
+        k = next(i for i, t in enumerate(sites) if t[0] == site)
+        sites[k] = (site, x_from_w.apply(1.5 * r * turned), *sites[k][2:])
+
+    undecided = set(sided)
+    for angle in (0.0, -45.0, 45.0):
+        if not undecided:
+            break
+        for g in undecided:
+            set_angle(g, angle)
+        lengths = _lengths(_mjcf(name, gravity, sk, muscles, paths), sk)
+        for g in sorted(undecided):
+            r = by_geom[g][1][3]
+            excess = max(float(np.max(lengths[:, i] - without[:, i])) for i in users[g])
+            if excess <= 2.0 * r:
+                undecided.discard(g)
+                if angle:
+                    notes.append(f"side site of wrap {g!r} turned {angle:+.0f} deg from its quadrant axis: on the "
+                                 "axis MuJoCo's infinite cylinder goes the long way round at some poses")
+    for g in sorted(undecided):
+        set_angle(g, 0.0)
+        for i in users[g]:
+            m = muscles[i]
+            paths[m.name] = [PathElement(e.kind, e.name, "" if e.name == g else e.sidesite) for e in paths[m.name]]
+        notes.append(f"side site of wrap {g!r} dropped (muscles {[muscles[i].name for i in users[g]]}): with it "
+                     "MuJoCo's infinite cylinder goes the long way round at some poses; it wraps on the shorter side")
     return paths
 
 

@@ -24,7 +24,9 @@ whose values are quartic fits of the location functions of their coordinates (jo
 so the path, its length and moment arms follow the moving point (the fit error is reported). WrapCylinder ->
 MuJoCo wrap ``cylinder`` (infinite in MuJoCo, finite in OpenSim), with a side site at 1.5 radii along its quadrant
 axis when the quadrant is set; WrapSphere -> ``sphere``; WrapEllipsoid -> a sphere of the mean semi-axis
-(reported); WrapTorus and other types are dropped (reported). MuJoCo admits one wrap geom between two path
+(reported); WrapTorus and other types are dropped (reported). A side site that makes MuJoCo's infinitely long cylinder go the long way round is turned 45 deg
+within its quadrant, or dropped (see :func:`msk.opensim_import.convert._check_side_sites`). MuJoCo admits one wrap
+geom between two path
 sites: each PathWrap goes on the segment of its point range nearest to the wrap object at the reference pose;
 a second wrap on an already used segment is dropped (reported).
 """
@@ -211,7 +213,7 @@ def _wrap_objects(doc: OsimDocument, sk: Skeleton, notes: list) -> dict:
             if quadrant in ("+x", "-x", "+y", "-y", "x", "y") or (quadrant in ("+z", "-z") and w.tag != "WrapCylinder"):
                 axis = np.zeros(3)
                 axis["xyz".index(quadrant[-1])] = -1.0 if quadrant.startswith("-") else 1.0
-                side = (f"{gname}_side", x_from_w.apply(1.5 * r * axis))
+                side = (f"{gname}_side", x_from_w.apply(1.5 * r * axis), x_from_w, r, axis)
             out[name] = (bname, attrs, side)
     return out
 
