@@ -1,10 +1,10 @@
 """Muscle paths and markers of an imported MJCF against OpenSim's own, on a grid of poses.
 
-Grid: for each independent coordinate c, ``n_values`` values evenly over its range (2.5 % inside its ends) with every other coordinate at
-0 (clipped into its range), coupled OpenSim coordinates (e.g. ``knee_angle_r_beta``) on their coupler functions,
-the pelvis at the origin. On each pose: the path length of every muscle and, for every muscle crossing c (path
-sites both inside and outside the subtree of c's joint body), its moment arm about c: MuJoCo's
-``-G^T dL/dq`` (through the couplings), OpenSim's ``Muscle.computeMomentArm`` (run in a child interpreter:
+Grid: for each independent coordinate c, ``n_values`` values evenly over its range (2.5 % inside its ends) with
+every other coordinate at 0 (clipped into its range), coupled OpenSim coordinates (e.g. ``knee_angle_r_beta``) on
+their coupler functions, the pelvis at the origin. On each pose: the path length of every muscle and, for every
+muscle crossing c (path sites both inside and outside the subtree of c's joint body), its moment arm about c:
+MuJoCo's ``-G^T dL/dq`` (through the couplings), OpenSim's ``Muscle.computeMomentArm`` (run in a child interpreter:
 :mod:`._opensim_child`), and every marker's position.
 """
 

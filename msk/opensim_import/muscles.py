@@ -1,34 +1,33 @@
 """OpenSim muscles as MuJoCo spatial tendons + ``muscle`` actuators, markers as sites, wrap objects as wrap geoms.
 
-Muscle parameters. MuJoCo's muscle (``mju_muscleGain``) has an inelastic tendon: the fibre length *along the
-tendon* is the path length minus the tendon slack length, and it normalises lengths by
-``L0 = (lengthrange1 - lengthrange0) / (range1 - range0)`` with ``l_norm = range0 + (L_path - lengthrange0) / L0``.
-For l_norm to be the OpenSim normalised fibre length projected on the tendon, L0 must be the optimal fibre length
-projected on the tendon, ``L0 = L_opt cos(alpha_opt)``, and ``lengthrange = L_slack + L0 * range``
-(``range`` = MuJoCo's default operating range (0.75, 1.05); with it ``lengthrange0 - range0 L0 = L_slack``). The
-peak force is the along-tendon force at optimum, ``force = F_max cos(alpha_opt)``. (MyoLeg's conversion of
-Rajagopal 2016 uses ``L0 = L_opt`` and ``force = F_max``, i.e. it ignores pennation: the tendon slack lengths agree,
-L0 differs by cos(alpha_opt), under 3 % for most hip muscles.) ``vmax`` is OpenSim's
-``max_contraction_velocity`` [L_opt/s]. MuJoCo's curve shapes are its own; their widths are set from OpenSim's:
-``lmin``/``lmax`` put MuJoCo's half-force lengths of the active force-length curve where OpenSim's are (Thelen:
-``1 +- sqrt(KshapeActive ln 2)``; Millard / DeGroote: 0.47-1.8), and ``fpmax`` makes the passive force F_max at
-OpenSim's strain at one normalised force (Thelen ``FmaxMuscleStrain``, Millard ``strain_at_one_norm_force``,
-DeGroote ``passive_fiber_strain_at_one_norm_force``). The tendon is inelastic (reported).
+Muscle parameters. MuJoCo's muscle (``mju_muscleGain``) has an inelastic tendon: the fibre length *along the tendon*
+is the path length minus the tendon slack length, and it normalises lengths by ``L0 = (lengthrange1 - lengthrange0)
+/ (range1 - range0)`` with ``l_norm = range0 + (L_path - lengthrange0) / L0``. For l_norm to be the OpenSim
+normalised fibre length projected on the tendon, L0 must be the optimal fibre length projected on the tendon, ``L0 =
+L_opt cos(alpha_opt)``, and ``lengthrange = L_slack + L0 * range`` (``range`` = MuJoCo's default operating range
+(0.75, 1.05); with it ``lengthrange0 - range0 L0 = L_slack``). The peak force is the along-tendon force at optimum,
+``force = F_max cos(alpha_opt)``. (MyoLeg's conversion of Rajagopal 2016 uses ``L0 = L_opt`` and ``force = F_max``,
+i.e. it ignores pennation: the tendon slack lengths agree, L0 differs by cos(alpha_opt), under 3 % for most hip
+muscles.) ``vmax`` is OpenSim's ``max_contraction_velocity`` [L_opt/s]. MuJoCo's curve shapes are its own; their
+widths are set from OpenSim's: ``lmin``/``lmax`` put MuJoCo's half-force lengths of the active force-length curve
+where OpenSim's are (Thelen: ``1 +- sqrt(KshapeActive ln 2)``; Millard / DeGroote: 0.47-1.8), and ``fpmax`` makes
+the passive force F_max at OpenSim's strain at one normalised force (Thelen ``FmaxMuscleStrain``, Millard
+``strain_at_one_norm_force``, DeGroote ``passive_fiber_strain_at_one_norm_force``). The tendon is inelastic
+(reported).
 
-Path points: PathPoint -> a site; ConditionalPathPoint -> a plain site, always active, when it is active at
-its coordinate's neutral value (0, clipped into the range), else left out (MuJoCo paths cannot switch points; for
+Path points: PathPoint -> a site; ConditionalPathPoint -> a plain site, always active, when it is active at its
+coordinate's neutral value (0, clipped into the range), else left out (MuJoCo paths cannot switch points; for
 Gait2392 this keeps the hamstring, gastrocnemius and iliopsoas via points and drops the deep-flexion quadriceps
-ones; reported);
-MovingPathPoint -> a site on a tiny-mass carrier body (child of the point's frame) with up to three slide joints
-whose values are quartic fits of the location functions of their coordinates (joint equalities, as the knee),
-so the path, its length and moment arms follow the moving point (the fit error is reported). WrapCylinder ->
+ones; reported); MovingPathPoint -> a site on a tiny-mass carrier body (child of the point's frame) with up to three
+slide joints whose values are quartic fits of the location functions of their coordinates (joint equalities, as the
+knee), so the path, its length and moment arms follow the moving point (the fit error is reported). WrapCylinder ->
 MuJoCo wrap ``cylinder`` (infinite in MuJoCo, finite in OpenSim), with a side site at 1.5 radii along its quadrant
-axis when the quadrant is set; WrapSphere -> ``sphere``; WrapEllipsoid -> a sphere of the mean semi-axis
-(reported); WrapTorus and other types are dropped (reported). A side site that makes MuJoCo's infinitely long cylinder go the long way round is turned 45 deg
-within its quadrant, or dropped (see :func:`msk.opensim_import.convert._check_side_sites`). MuJoCo admits one wrap
-geom between two path
-sites: each PathWrap goes on the segment of its point range nearest to the wrap object at the reference pose;
-a second wrap on an already used segment is dropped (reported).
+axis when the quadrant is set; WrapSphere -> ``sphere``; WrapEllipsoid -> a sphere of the mean semi-axis (reported);
+WrapTorus and other types are dropped (reported). A side site that makes MuJoCo's infinitely long cylinder go the
+long way round is turned 45 deg within its quadrant, or dropped (see
+:func:`msk.opensim_import.convert._check_side_sites`). MuJoCo admits one wrap geom between two path sites: each
+PathWrap goes on the segment of its point range nearest to the wrap object at the reference pose; a second wrap on
+an already used segment is dropped (reported).
 """
 
 from __future__ import annotations
