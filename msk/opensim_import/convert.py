@@ -339,7 +339,7 @@ def _convert(doc: OsimDocument) -> tuple[str, ConversionReport]:
         coordinates=_independent(model, sk), dependents=tuple(sk.dependents),
         muscles=tuple(m.name for m in muscles), n_markers=n_markers, approximations=tuple(notes),
         skipped_forces=tuple(skipped), coordinates_without_muscles=_coordinates_without_muscles(model, sk),
-        skipped_meshes=meshes)
+        skipped_meshes=meshes, conditional_muscles=tuple(m.name for m in muscles if m.conditional))
     return xml, report
 
 

@@ -74,6 +74,7 @@ class MuscleSpec:
     lmax: float
     lmin: float = 0.5
     fpmax: float = 1.0
+    conditional: bool = False
     path: list = field(default_factory=list)
     wrap_requests: list = field(default_factory=list)   # (wrap name, first, last point index 1-based or -1)
     sites: list = field(default_factory=list)           # site names in order
@@ -304,8 +305,10 @@ def read_muscles(doc: OsimDocument, sk: Skeleton, notes: list) -> tuple[list[Mus
             if p.tag not in _POINT_TYPES:
                 raise doc.error(f"unsupported path point type <{p.tag}>; supported: {', '.join(_POINT_TYPES)}", p)
             body, b_from_f = _point_frame(doc, sk, p)
-            if p.tag == "ConditionalPathPoint" and not _keep_conditional(doc, sk, p, notes):
-                continue
+            if p.tag == "ConditionalPathPoint":
+                m.conditional = True
+                if not _keep_conditional(doc, sk, p, notes):
+                    continue
             site = _unique(p.get("name") or f"{name}-P{len(m.sites) + 1}", taken, name)
             if p.tag == "MovingPathPoint":
                 _moving_point(doc, sk, p, body, b_from_f, site, notes)

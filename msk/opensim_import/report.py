@@ -38,8 +38,8 @@ class PathComparison:
         rows = [e for e in self.errors if coordinates is None or e.coordinate in coordinates]
         return tuple(sorted(rows, key=lambda e: -e.moment_arm_m)[:n])
 
-    def max_moment_arm_error(self, prefix: str = "") -> float:
-        v = [e.moment_arm_m for e in self.errors if e.coordinate.startswith(prefix)]
+    def max_moment_arm_error(self, prefix: str = "", exclude: tuple[str, ...] = ()) -> float:
+        v = [e.moment_arm_m for e in self.errors if e.coordinate.startswith(prefix) and e.muscle not in exclude]
         return float(max(v)) if v else float("nan")
 
 
@@ -61,6 +61,7 @@ class ConversionReport:
     skipped_forces: tuple[str, ...]
     coordinates_without_muscles: tuple[str, ...]
     skipped_meshes: int = 0
+    conditional_muscles: tuple[str, ...] = ()
     paths: PathComparison | None = None
     import_seconds: float = float("nan")
 
@@ -99,11 +100,16 @@ class ConversionReport:
                 out.append(f"Marker positions on the same poses: max error {p.marker_error_m * 1e3:.3f} mm.")
                 out.append("")
             for prefix in ("hip", "knee", "ankle"):
-                out.append(f"- max moment-arm error on {prefix} coordinates: "
-                           f"{p.max_moment_arm_error(prefix) * 1e3:.2f} mm")
+                line = (f"- max moment-arm error on {prefix} coordinates: "
+                        f"{p.max_moment_arm_error(prefix) * 1e3:.2f} mm")
+                if self.conditional_muscles:
+                    line += (f"; {p.max_moment_arm_error(prefix, self.conditional_muscles) * 1e3:.2f} mm without "
+                             "the muscles with conditional path points (marked *)")
+                out.append(line)
             out += ["", "| muscle | coordinate | max moment-arm error [mm] | max path-length error [mm] | "
                     "max moment arm [mm] |", "|---|---|---|---|---|"]
             for e in p.worst(25):
-                out.append(f"| {e.muscle} | {e.coordinate} | {e.moment_arm_m * 1e3:.2f} | {e.length_m * 1e3:.2f} | "
-                           f"{e.max_moment_arm_m * 1e3:.1f} |")
+                star = "*" if e.muscle in self.conditional_muscles else ""
+                out.append(f"| {e.muscle}{star} | {e.coordinate} | {e.moment_arm_m * 1e3:.2f} | "
+                           f"{e.length_m * 1e3:.2f} | {e.max_moment_arm_m * 1e3:.1f} |")
         return "\n".join(out) + "\n"

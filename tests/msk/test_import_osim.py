@@ -279,6 +279,40 @@ def test_simulate_runs_on_the_imported_gait2392_and_meets_opensim_at_the_first_s
     assert peak == pytest.approx(peak_os, rel=0.05)
 
 
+@pytest.mark.reference
+def test_imported_rajagopal_muscles_against_myoleg_where_myoleg_keeps_rajagopal_values(reference_dir):
+    """MyoLeg (the project's default model, a conversion of Rajagopal 2016) keeps Rajagopal's L_opt and L_slack for
+    most muscles with MuJoCo's L0 = L_opt; the importer's L0 is L_opt cos(pennation) with the same tendon slack."""
+    from msk.model import build_model
+
+    path = reference_dir / "rajagopal2016" / "Rajagopal2016.osim"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", OsimImportWarning)
+        imported = model_from_xml(convert_osim(path)[0])
+    myoleg = build_model(hip_wraps=False, lai_glmax=False)
+    osim = {e.get("name"): (float(e.find("optimal_fiber_length").text),
+                            float(e.find("pennation_angle_at_optimal").text))
+            for e in ET.parse(path).getroot().iter("Millard2012EquilibriumMuscle")}
+
+    def slack_l0(mm, name):
+        m, i = mm.model, mm.muscle_id(name)
+        lr0, lr1 = m.actuator_lengthrange[i]
+        r0, r1 = m.actuator_gainprm[i, :2]
+        l0 = (lr1 - lr0) / (r1 - r0)
+        return lr0 - r0 * l0, l0
+
+    kept = 0
+    for name in imported.muscle_names:
+        slack_m, l0_m = slack_l0(myoleg, name)
+        if abs(l0_m - osim[name][0]) > 1e-4 * osim[name][0]:
+            continue            # MyoLeg re-derived this muscle's parameters (13 of 40 a side)
+        kept += 1
+        slack_i, l0_i = slack_l0(imported, name)
+        assert slack_i == pytest.approx(slack_m, abs=1e-5)
+        assert l0_i == pytest.approx(l0_m * np.cos(osim[name][1]), rel=1e-4)
+    assert kept >= 50
+
+
 # OpenSim runs last in this file: once imported in-process it breaks casadi (tests/msk/opensim_child.py)
 def test_simm_spline_and_polynomial_match_opensim(request):
     osim = opensim_or_child(request)
@@ -309,11 +343,13 @@ def test_gait2392_markers_mass_centre_and_hip_moment_arms_match_opensim(request,
     path, xml, report = gait2392
     paths = compare_paths(path, xml, n_values=5)
     assert paths.marker_error_m < 1e-3            # the knee's quartic translations (<= 0.35 mm) dominate
-    conditional = {a.split("[name=")[3].split("]")[0] for a in report.approximations
-                   if a.startswith("ConditionalPathPoint")}
+    conditional = set(report.conditional_muscles)
+    assert {"iliacus_r", "psoas_r", "semiten_r", "vas_lat_r"} <= conditional
     hip = [e for e in paths.errors if e.coordinate.startswith("hip") and e.muscle not in conditional]
     assert len(hip) > 100
     assert max(e.moment_arm_m for e in hip) < 3e-3
+    knee = [e for e in paths.errors if e.coordinate.startswith("knee") and e.muscle not in conditional]
+    assert max(e.moment_arm_m for e in knee) < 3e-3     # includes the moving-point quadriceps insertions
     # mass centre at OpenSim's default pose
     model = osim.Model(str(path))
     state = model.initSystem()
