@@ -1,7 +1,11 @@
 """Right-hip contact force of an *imported* Gait2392 (``msk import-osim``) on the subject01 walking trial, against
 OpenSim's own Static Optimization + JointReaction output for that model (../shared/reference/subject01_walk).
 
-    python scripts/gait2392_hip_force.py [--reference ../shared/reference] [--filter-hz 6]
+    python scripts/gait2392_hip_force.py [--reference ../shared/reference] [--filter-hz 6] [--rra] [--opensim-peer]
+
+--opensim-peer: instead of the stored tutorial output, run OpenSim 4.6's own StaticOptimization + JointReaction on
+the very same inputs (IK file, the corrected tutorial ground reactions, 6 Hz; reserves of optimal force 1 N m on
+every coordinate, pelvis residuals of 1e4 as our pelvis dofs are not in static optimisation), in a child process.
 
 Printed: |F| [BW] at both peaks of the right stance (0.618-1.409 s; first / second half), their relative
 differences, and the RMS difference over the gait cycle (0.618-1.852 s) on OpenSim's time base.
@@ -10,7 +14,11 @@ differences, and the RMS difference over the gait cycle (0.618-1.852 s) on OpenS
 from __future__ import annotations
 
 import argparse
+import json
+import math
+import subprocess
 import sys
+import tempfile
 import time
 import warnings
 from pathlib import Path
@@ -22,8 +30,73 @@ CYCLE = (0.618, 1.852)
 KINEMATICS = "subject01_walk1_ik.mot"
 
 
+def opensim_worker(reference: Path, workdir: Path, t0: float, t1: float, filter_hz: float) -> None:
+    """Child process: OpenSim SO + JR on Gait2392 subject01 (see the module docstring); writes into workdir."""
+    import opensim as osim
+
+    osim.Logger.setLevelString("error")
+    walk = reference / "subject01_walk"
+    model = osim.Model(str(walk / "gait2392_subject01.osim"))
+    model.initSystem()
+    coords = model.getCoordinateSet()
+    for i in range(coords.getSize()):
+        name = coords.get(i).getName()
+        reserve = osim.CoordinateActuator(name)
+        reserve.setName(f"reserve_{name}")
+        reserve.setOptimalForce(1e4 if name.startswith("pelvis") else 1.0)
+        reserve.setMinControl(-math.inf)
+        reserve.setMaxControl(math.inf)
+        model.addForce(reserve)
+    model.finalizeConnections()
+    model.printToXML(str(workdir / "model.osim"))
+    loads = osim.ExternalLoads(str(walk / "foot_floor_loads_jr_tutorial.xml"), True)
+    loads.setDataFileName(str(walk / "subject01_walk1_grf_jr_tutorial.mot"))
+    loads.printToXML(str(workdir / "grf.xml"))
+
+    def analyze(name, analysis):
+        tool = osim.AnalyzeTool()
+        tool.setName(name)
+        tool.setModelFilename(str(workdir / "model.osim"))
+        tool.setCoordinatesFileName(str(walk / KINEMATICS))
+        tool.setLowpassCutoffFrequency(filter_hz)
+        tool.setExternalLoadsFileName(str(workdir / "grf.xml"))
+        tool.setInitialTime(t0)
+        tool.setFinalTime(t1)
+        tool.setResultsDir(str(workdir))
+        analysis.setStartTime(t0)
+        analysis.setEndTime(t1)
+        tool.getAnalysisSet().cloneAndAppend(analysis)
+        tool.printToXML(str(workdir / f"{name}_setup.xml"))
+        osim.AnalyzeTool(str(workdir / f"{name}_setup.xml")).run()
+
+    so = osim.StaticOptimization()
+    so.setName("SO")
+    so.setUseModelForceSet(True)
+    so.setActivationExponent(2)
+    so.setUseMusclePhysiology(True)
+    so.setConvergenceCriterion(1e-4)
+    so.setMaxIterations(100)
+    analyze("so", so)
+    jr = osim.JointReaction()
+    jr.setName("JR")
+    jr.setForcesFileName(str(workdir / "so_SO_force.sto"))
+    for setter, values in ((jr.setJointNames, ["hip_r"]), (jr.setOnBody, ["child"]), (jr.setInFrame, ["child"])):
+        arr = osim.ArrayStr()
+        for v in values:
+            arr.append(v)
+        setter(arr)
+    analyze("jr", jr)
+
+
+def run_opensim_peer(reference: Path, workdir: Path, filter_hz: float = 6.0) -> Path:
+    cmd = [sys.executable, str(Path(__file__).resolve()), "--opensim-worker", str(reference), str(workdir),
+           "0.5", "2.0", str(filter_hz)]
+    subprocess.run(cmd, check=True, capture_output=True, text=True)
+    return workdir / "jr_JR_ReactionLoads.sto"
+
+
 def run(reference: Path, *, filter_hz: float | None = 6.0, kinematics: str = KINEMATICS, in_degrees: bool | None = None,
-        out=sys.stdout) -> dict:
+        peer: Path | None = None, filter_grf_hz: float | None = None, out=sys.stdout) -> dict:
     from msk.io.convert import load_opensim_motion
     from msk.io.opensim import read_opensim_table
     from msk.model import model_from_xml
@@ -45,11 +118,12 @@ def run(reference: Path, *, filter_hz: float | None = 6.0, kinematics: str = KIN
         motion = load_opensim_motion(walk / kinematics, walk / "subject01_walk1_grf_jr_tutorial.mot",
                                      walk / "foot_floor_loads_jr_tutorial.xml", model_coordinates=mm.coordinate_names,
                                      model_bodies=bodies, coordinate_ranges=ranges, filter_kinematics_hz=filter_hz,
-                                     in_degrees=in_degrees)
+                                     in_degrees=in_degrees, filter_grf_hz=filter_grf_hz)
     tic = time.perf_counter()
     res = simulate(motion, model=mm, side="r", window=(0.5, 2.0))
     t_sim = time.perf_counter() - tic
-    ref = read_opensim_table(walk / "opensim_gait2392_JointReaction_ReactionLoads.sto")
+    ref = read_opensim_table(peer or walk / "opensim_gait2392_JointReaction_ReactionLoads.sto")
+    print(f"peer: {peer or 'the stored tutorial output'}", file=out)
     cols = [ref.labels.index(f"hip_r_on_femur_r_in_femur_r_f{a}") for a in "xyz"]
     bw = res.body_weight
     f_os = np.linalg.norm(ref.data[:, cols], axis=1) / bw
@@ -90,7 +164,23 @@ def main() -> None:
     ap.add_argument("--filter-hz", type=float, default=6.0, help="kinematics low-pass [Hz]; 0: none")
     ap.add_argument("--rra", action="store_true",
                     help="use the RRA-adjusted subject01_walk1_Kinematics.sto (degrees despite its header)")
+    ap.add_argument("--opensim-peer", action="store_true", help="run OpenSim SO + JR on the same inputs (child)")
+    ap.add_argument("--opensim-worker", nargs=5, help=argparse.SUPPRESS)
+    ap.add_argument("--peer-file", type=Path, help="a JointReaction .sto from an earlier --opensim-peer run")
     args = ap.parse_args()
+    if args.opensim_worker:
+        ref, work, t0, t1, fh = args.opensim_worker
+        opensim_worker(Path(ref), Path(work), float(t0), float(t1), float(fh))
+        return
+    if args.peer_file:
+        run(args.reference, filter_hz=args.filter_hz or None, peer=args.peer_file)
+        return
+    if args.opensim_peer:
+        with tempfile.TemporaryDirectory() as tmp:
+            sto = run_opensim_peer(args.reference, Path(tmp), args.filter_hz)
+            res = run(args.reference, filter_hz=args.filter_hz or None, peer=sto)
+            print(json.dumps({k: v for k, v in res["peaks"].items()}))
+        return
     if args.rra:
         run(args.reference, filter_hz=args.filter_hz or None, kinematics="subject01_walk1_Kinematics.sto",
             in_degrees=True)

@@ -22,7 +22,7 @@ identity; the pelvis coordinates are not model coordinates (the pipeline carries
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -332,7 +332,7 @@ def read_skeleton(doc: OsimDocument) -> Skeleton:
         if dep not in coords or ind not in coords:
             raise doc.error(f"coupler names coordinate(s) the model lacks: {dep!r} / {ind!r}", el)
         c = coords[dep]
-        coords[dep] = CoordinateInfo(c.name, c.joint, c.default, c.range, c.clamped, c.locked, c.rotational, ind, fn)
+        coords[dep] = replace(c, coupled_to=ind, coupler=fn)
     ground_children = [b for b, v in parent_of.items() if v[1] == "ground"]
     orphans = [b for b in body_els if b not in parent_of]
     if orphans:
@@ -424,7 +424,7 @@ def read_skeleton(doc: OsimDocument) -> Skeleton:
         for kind, axis, cname, fn, el in slides + hinges:
             info = coords[cname]
             if kind == "translation":
-                coords[cname] = CoordinateInfo(**{**info.__dict__, "rotational": False})
+                coords[cname] = replace(info, rotational=False)
                 info = coords[cname]
             jkind = "slide" if kind == "translation" else "hinge"
             ax_b = b_from_mp.rot @ axis

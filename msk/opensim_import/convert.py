@@ -94,7 +94,7 @@ def _mjcf(name: str, gravity, sk: Skeleton, muscles: list[MuscleSpec], paths: di
                     ET.SubElement(sp, "geom", geom=e.name, **({"sidesite": e.sidesite} if e.sidesite else {}))
             ET.SubElement(act, "muscle", name=m.name, tendon=m.name, force=f"{m.force:.12g}",
                           lengthrange=_f(m.lengthrange), range=_f(MUSCLE_RANGE), lmin=f"{m.lmin:.6g}",
-                          lmax=f"{m.lmax:.6g}", vmax=f"{m.vmax:.6g}", fpmax=f"{m.fpmax:.6g}", fvmax="1.4",
+                          lmax=f"{m.lmax:.6g}", vmax=f"{m.vmax:.6g}", fpmax=f"{m.fpmax:.6g}", fvmax=f"{m.fvmax:.6g}",
                           ctrllimited="true", ctrlrange="0 1")
     ET.indent(root)
     return ET.tostring(root, encoding="unicode") + "\n"
@@ -301,6 +301,23 @@ def _coordinates_without_muscles(model: mujoco.MjModel, sk: Skeleton) -> tuple[s
     return tuple(out)
 
 
+def _with_default_keyframe(xml: str, model: mujoco.MjModel, sk: Skeleton) -> str:
+    """Append keyframe ``opensim_default``: OpenSim's default coordinate values (clipped into their ranges), the
+    dependent joints on their polynomials, the root upright at the pelvis's default height (qpos0 has every
+    coordinate at 0, the frame in which OpenSim's coordinates are defined)."""
+    q = model.qpos0.copy()
+    for name, info in sk.coordinates.items():
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if j >= 0:
+            q[model.jnt_qposadr[j]] = float(np.clip(info.default, *info.range))
+    for d in sk.dependents:
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, d.joint)
+        x = q[model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, d.independent)]]
+        q[model.jnt_qposadr[j]] = np.polynomial.polynomial.polyval(x, d.coef)
+    key = f'  <keyframe>\n    <key name="opensim_default" qpos="{_f(q)}" />\n  </keyframe>\n'
+    return xml.replace("</mujoco>", key + "</mujoco>")
+
+
 def _independent(model: mujoco.MjModel, sk: Skeleton) -> tuple[str, ...]:
     dep = {d.joint for d in sk.dependents}
     return tuple(model.joint(j).name for j in range(model.njnt) if model.joint(j).name in sk.coordinates
@@ -326,6 +343,7 @@ def _convert(doc: OsimDocument) -> tuple[str, ConversionReport]:
         model = mujoco.MjModel.from_xml_string(xml)
     except ValueError as exc:  # a bug of the converter or a degenerate model: say which file
         raise doc.error(f"MuJoCo refused the converted model: {exc}") from None
+    xml = _with_default_keyframe(xml, model, sk)
     meshes = _count_meshes(doc)
     if meshes:
         warnings.warn(f"{doc.path}: {meshes} visual mesh(es) left out (OpenSim .vtp geometry; MuJoCo reads STL/OBJ "

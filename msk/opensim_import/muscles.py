@@ -3,31 +3,35 @@
 Muscle parameters. MuJoCo's muscle (``mju_muscleGain``) has an inelastic tendon: the fibre length *along the tendon*
 is the path length minus the tendon slack length, and it normalises lengths by ``L0 = (lengthrange1 - lengthrange0)
 / (range1 - range0)`` with ``l_norm = range0 + (L_path - lengthrange0) / L0``. For l_norm to be the OpenSim
-normalised fibre length projected on the tendon, L0 must be the optimal fibre length projected on the tendon, ``L0 =
-L_opt cos(alpha_opt)``, and ``lengthrange = L_slack + L0 * range`` (``range`` = MuJoCo's default operating range
-(0.75, 1.05); with it ``lengthrange0 - range0 L0 = L_slack``). The peak force is the along-tendon force at optimum,
-``force = F_max cos(alpha_opt)``. (MyoLeg's conversion of Rajagopal 2016 uses ``L0 = L_opt`` and ``force = F_max``,
-i.e. it ignores pennation: the tendon slack lengths agree, L0 differs by cos(alpha_opt), under 3 % for most hip
-muscles.) ``vmax`` is OpenSim's ``max_contraction_velocity`` [L_opt/s]. MuJoCo's curve shapes are its own; their
-widths are set from OpenSim's: ``lmin``/``lmax`` put MuJoCo's half-force lengths of the active force-length curve
-where OpenSim's are (Thelen: ``1 +- sqrt(KshapeActive ln 2)``; Millard / DeGroote: 0.47-1.8), and ``fpmax`` makes
-the passive force F_max at OpenSim's strain at one normalised force (Thelen ``FmaxMuscleStrain``, Millard
-``strain_at_one_norm_force``, DeGroote ``passive_fiber_strain_at_one_norm_force``). The tendon is inelastic
-(reported).
+normalised fibre length projected on the tendon, L0 must be the optimal fibre length projected on the tendon,
+``L0 = L_opt cos(alpha_opt)``, and ``lengthrange = L_slack + L0 * range`` (``range`` = MuJoCo's default operating
+range (0.75, 1.05); with it ``lengthrange0 - range0 L0 = L_slack``). The peak force is the along-tendon force at
+optimum, ``force = F_max cos(alpha_opt)``. (MyoLeg's own conversion of Rajagopal 2016 has ``L0 = L_opt``, i.e. no
+pennation, for the 27 of 40 muscles a side whose L_opt and L_slack it keeps; it re-derived the other 13, and its
+``force`` is 0.65-1.32 F_max.) ``vmax`` is OpenSim's ``max_contraction_velocity`` [L_opt/s]; ``fvmax`` OpenSim's
+eccentric plateau (Thelen ``Flen``, Millard ``max_eccentric_velocity_force_multiplier``; 1.4 otherwise).
+
+The curve *shapes* are MuJoCo's (piecewise quadratic), their widths OpenSim's: ``lmin``/``lmax`` put MuJoCo's
+half-force lengths of the active force-length curve where OpenSim's are (Thelen: ``1 +- sqrt(KshapeActive ln 2)``;
+Millard / DeGroote: 0.47-1.8), and ``fpmax`` fits MuJoCo's passive curve to Thelen's exponential one over the
+lengths of gait (:func:`_fit_fpmax`; OpenSim's strain at one normalised force: Thelen ``FmaxMuscleStrain``, Millard
+``strain_at_one_norm_force``, DeGroote ``passive_fiber_strain_at_one_norm_force``). Known difference: MuJoCo's
+force-velocity curve is half as steep as Hill's near zero velocity (shortening muscles ~15 % stronger at 0.07 vmax);
+rescaling vmax to match the slope was tried on Gait2392 and left out (it made push-off need reserves).
 
 Path points: PathPoint -> a site; ConditionalPathPoint -> a plain site, always active, when it is active at its
 coordinate's neutral value (0, clipped into the range), else left out (MuJoCo paths cannot switch points; for
 Gait2392 this keeps the hamstring, gastrocnemius and iliopsoas via points and drops the deep-flexion quadriceps
-ones; reported); MovingPathPoint -> a site on a tiny-mass carrier body (child of the point's frame) with up to three
-slide joints whose values are quartic fits of the location functions of their coordinates (joint equalities, as the
-knee), so the path, its length and moment arms follow the moving point (the fit error is reported). WrapCylinder ->
-MuJoCo wrap ``cylinder`` (infinite in MuJoCo, finite in OpenSim), with a side site at 1.5 radii along its quadrant
-axis when the quadrant is set; WrapSphere -> ``sphere``; WrapEllipsoid -> a sphere of the mean semi-axis (reported);
-WrapTorus and other types are dropped (reported). A side site that makes MuJoCo's infinitely long cylinder go the
-long way round is turned 45 deg within its quadrant, or dropped (see
-:func:`msk.opensim_import.convert._check_side_sites`). MuJoCo admits one wrap geom between two path sites: each
-PathWrap goes on the segment of its point range nearest to the wrap object at the reference pose; a second wrap on
-an already used segment is dropped (reported).
+ones; reported, and the muscle is listed in ``ConversionReport.conditional_muscles``); MovingPathPoint -> a site on a
+tiny-mass carrier body (child of the point's frame) with up to three slide joints whose values are quartic fits of
+the location functions of their coordinates (joint equalities, as the knee), so the path, its length and moment arms
+follow the moving point (the fit error is reported). WrapCylinder -> MuJoCo wrap ``cylinder`` (infinite in MuJoCo,
+finite in OpenSim), with a side site at 1.5 radii along its quadrant axis when the quadrant is set; WrapSphere ->
+``sphere``; WrapEllipsoid -> a sphere of the mean semi-axis (reported); WrapTorus and other types are dropped
+(reported). A side site that makes MuJoCo's infinitely long cylinder go the long way round is turned 45 deg within
+its quadrant, or dropped (:func:`msk.opensim_import.convert._check_side_sites`). MuJoCo admits one wrap geom between
+two path sites: each PathWrap goes on the segment of its point range that leaves the wrap's body nearest to the wrap
+object at the reference pose; a second wrap on an already used segment is dropped (reported).
 """
 
 from __future__ import annotations
@@ -74,6 +78,7 @@ class MuscleSpec:
     lmax: float
     lmin: float = 0.5
     fpmax: float = 1.0
+    fvmax: float = 1.4
     conditional: bool = False
     path: list = field(default_factory=list)
     wrap_requests: list = field(default_factory=list)   # (wrap name, first, last point index 1-based or -1)
@@ -231,8 +236,26 @@ def _mujoco_passive(length: float, lmax: float) -> float:
     if length <= 1.0:
         return 0.0
     if length <= b:
-        return 0.25 * ((length - 1.0) / (b - 1.0)) ** 3
-    return 0.25 + 0.75 * (length - b) / (b - 1.0)
+        return 0.5 * ((length - 1.0) / (b - 1.0)) ** 2
+    return 0.5 + (length - b) / (b - 1.0)
+
+
+def _first_float(f: ET.Element, tag: str, default: float) -> float:
+    for el in f.iter(tag):
+        return float(el.text)
+    return default
+
+
+def _fit_fpmax(strain: float, k_shape: float, lmax: float) -> float:
+    """fpmax making MuJoCo's passive curve (quadratic, then linear) the least-squares fit, on l in
+    [1, 1 + 2/3 strain] (the lengths muscles reach in gait; 1-1.4 for Thelen's default), of the exponential passive
+    curve of Thelen (2003), (exp(k (l - 1) / strain) - 1) / (exp(k) - 1), which reaches F_max at 1 + strain (used
+    for every muscle type, with Millard's / DeGroote's strain at one normalised force). MuJoCo's curve is then
+    weaker than OpenSim's beyond that range (about half at 1 + strain)."""
+    lengths = np.linspace(1.0, 1.0 + strain * 2.0 / 3.0, 101)
+    target = np.expm1(k_shape * (lengths - 1.0) / strain) / np.expm1(k_shape)
+    shape = np.array([_mujoco_passive(v, lmax) for v in lengths])
+    return float(np.dot(shape, target) / np.dot(shape, shape))
 
 
 def _active_width(f: ET.Element) -> tuple[float, float]:
@@ -290,7 +313,9 @@ def read_muscles(doc: OsimDocument, sk: Skeleton, notes: list) -> tuple[list[Mus
         m = MuscleSpec(name, f.tag, float_of(doc, f, "max_isometric_force"), float_of(doc, f, "optimal_fiber_length"),
                        float_of(doc, f, "tendon_slack_length"), float_of(doc, f, "pennation_angle_at_optimal", 0.0),
                        float_of(doc, f, "max_contraction_velocity", 10.0), lmax, lmin,
-                       1.0 / _mujoco_passive(1.0 + strain, lmax))
+                       _fit_fpmax(strain, _first_float(f, "KshapePassive", 4.0), lmax),
+                       _first_float(f, "Flen" if f.tag == "Thelen2003Muscle"
+                                    else "max_eccentric_velocity_force_multiplier", 1.4))
         if not (m.max_isometric_force > 0 and m.optimal_fiber_length > 0 and m.tendon_slack_length >= 0
                 and 0 <= m.pennation < np.pi / 2):
             raise doc.error("muscle parameters out of range (F_max > 0, L_opt > 0, L_slack >= 0, 0 <= pennation "

@@ -163,6 +163,22 @@ def test_muscle_parameters_map_onto_mujoco_lengthrange_with_pennation():
     assert report.coordinates_without_muscles == ()
 
 
+def test_the_passive_curve_used_for_fitting_is_mujocos():
+    from msk.opensim_import.muscles import _fit_fpmax, _mujoco_passive
+
+    lmax, f0 = 1.7, 500.0
+    prm = np.array([0.75, 1.05, f0, 200.0, 0.3, lmax, 10.0, 1.0, 1.4])
+    for length in (0.9, 1.1, 1.3, 1.36, 1.5, 1.69):
+        lr = np.array([0.2, 0.2 + 0.3 * 0.1])   # L0 = 0.1 m, l_norm = 0.75 + (L - 0.2) / 0.1
+        mtu = 0.2 + (length - 0.75) * 0.1
+        assert -mujoco.mju_muscleBias(mtu, lr, 1.0, prm) / f0 == pytest.approx(_mujoco_passive(length, lmax), rel=1e-12)
+    # fitted to Thelen's exponential over the lengths of gait (1-1.4 for a strain of 0.6): within 0.05 F_max there
+    fp = _fit_fpmax(0.6, 4.0, 1.95)
+    x = np.linspace(1.0, 1.4, 41)
+    thelen = np.expm1(4.0 * (x - 1) / 0.6) / np.expm1(4.0)
+    assert np.abs(fp * np.array([_mujoco_passive(v, 1.95) for v in x]) - thelen).max() < 0.05
+
+
 @pytest.mark.parametrize("case, needle", [
     ("joint", "unsupported joint type <BallJoint>"),
     ("muscle", "unsupported muscle type <RigidTendonMuscle>"),
