@@ -5,7 +5,7 @@ import importlib
 import pytest
 
 
-@pytest.mark.parametrize("package", ["msk", "msk.model", "msk.dynamics", "contact"])
+@pytest.mark.parametrize("package", ["msk", "msk.model", "msk.dynamics", "msk.opensim_import", "contact"])
 def test_all_names_resolve(package):
     mod = importlib.import_module(package)
     assert mod.__all__, f"{package} exports nothing"
