@@ -28,9 +28,11 @@ import numpy as np
 RIGHT_STANCE = (0.618, 1.409)
 CYCLE = (0.618, 1.852)
 KINEMATICS = "subject01_walk1_ik.mot"
+RRA_KINEMATICS = "subject01_walk1_Kinematics.sto"   # RRA-adjusted, 1 kHz, 0.5-2.0 s (the tutorial's time span)
 
 
-def opensim_worker(reference: Path, workdir: Path, t0: float, t1: float, filter_hz: float) -> None:
+def opensim_worker(reference: Path, workdir: Path, t0: float, t1: float, filter_hz: float,
+                   kinematics: str = KINEMATICS) -> None:
     """Child process: OpenSim SO + JR on Gait2392 subject01 (see the module docstring); writes into workdir."""
     import opensim as osim
 
@@ -57,7 +59,7 @@ def opensim_worker(reference: Path, workdir: Path, t0: float, t1: float, filter_
         tool = osim.AnalyzeTool()
         tool.setName(name)
         tool.setModelFilename(str(workdir / "model.osim"))
-        tool.setCoordinatesFileName(str(walk / KINEMATICS))
+        tool.setCoordinatesFileName(str(walk / kinematics))
         tool.setLowpassCutoffFrequency(filter_hz)
         tool.setExternalLoadsFileName(str(workdir / "grf.xml"))
         tool.setInitialTime(t0)
@@ -88,9 +90,9 @@ def opensim_worker(reference: Path, workdir: Path, t0: float, t1: float, filter_
     analyze("jr", jr)
 
 
-def run_opensim_peer(reference: Path, workdir: Path, filter_hz: float = 6.0) -> Path:
+def run_opensim_peer(reference: Path, workdir: Path, filter_hz: float = 6.0, kinematics: str = KINEMATICS) -> Path:
     cmd = [sys.executable, str(Path(__file__).resolve()), "--opensim-worker", str(reference), str(workdir),
-           "0.5", "2.0", str(filter_hz)]
+           "0.5", "2.0", str(filter_hz), kinematics]
     subprocess.run(cmd, check=True, capture_output=True, text=True)
     return workdir / "jr_JR_ReactionLoads.sto"
 
@@ -100,7 +102,7 @@ def run(reference: Path, *, filter_hz: float | None = 6.0, kinematics: str = KIN
     from msk.io.convert import load_opensim_motion
     from msk.io.opensim import read_opensim_table
     from msk.model import model_from_xml
-    from msk.opensim_import import OsimImportWarning, convert_osim
+    from msk.opensim_import import OsimImportWarning, convert_osim, opensim_motion_options
     from msk.pipeline import simulate
 
     walk = reference / "subject01_walk"
@@ -110,14 +112,11 @@ def run(reference: Path, *, filter_hz: float | None = 6.0, kinematics: str = KIN
         xml, report = convert_osim(walk / "gait2392_subject01.osim")
     t_import = time.perf_counter() - tic
     mm = model_from_xml(xml)
-    m = mm.model
-    ranges = {c: tuple(m.jnt_range[mm.joint_id(c)]) for c in mm.coordinate_names}
-    bodies = tuple(m.body(b).name for b in range(1, m.nbody))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         motion = load_opensim_motion(walk / kinematics, walk / "subject01_walk1_grf_jr_tutorial.mot",
-                                     walk / "foot_floor_loads_jr_tutorial.xml", model_coordinates=mm.coordinate_names,
-                                     model_bodies=bodies, coordinate_ranges=ranges, filter_kinematics_hz=filter_hz,
+                                     walk / "foot_floor_loads_jr_tutorial.xml", **opensim_motion_options(mm),
+                                     filter_kinematics_hz=filter_hz,
                                      in_degrees=in_degrees, filter_grf_hz=filter_grf_hz)
     tic = time.perf_counter()
     res = simulate(motion, model=mm, side="r", window=(0.5, 2.0))
@@ -165,27 +164,24 @@ def main() -> None:
     ap.add_argument("--rra", action="store_true",
                     help="use the RRA-adjusted subject01_walk1_Kinematics.sto (degrees despite its header)")
     ap.add_argument("--opensim-peer", action="store_true", help="run OpenSim SO + JR on the same inputs (child)")
-    ap.add_argument("--opensim-worker", nargs=5, help=argparse.SUPPRESS)
+    ap.add_argument("--opensim-worker", nargs=6, help=argparse.SUPPRESS)
     ap.add_argument("--peer-file", type=Path, help="a JointReaction .sto from an earlier --opensim-peer run")
     args = ap.parse_args()
     if args.opensim_worker:
-        ref, work, t0, t1, fh = args.opensim_worker
-        opensim_worker(Path(ref), Path(work), float(t0), float(t1), float(fh))
+        ref, work, t0, t1, fh, kin = args.opensim_worker
+        opensim_worker(Path(ref), Path(work), float(t0), float(t1), float(fh), kin)
         return
+    kin = {"kinematics": RRA_KINEMATICS, "in_degrees": True} if args.rra else {}
     if args.peer_file:
-        run(args.reference, filter_hz=args.filter_hz or None, peer=args.peer_file)
+        run(args.reference, filter_hz=args.filter_hz or None, peer=args.peer_file, **kin)
         return
     if args.opensim_peer:
         with tempfile.TemporaryDirectory() as tmp:
-            sto = run_opensim_peer(args.reference, Path(tmp), args.filter_hz)
-            res = run(args.reference, filter_hz=args.filter_hz or None, peer=sto)
+            sto = run_opensim_peer(args.reference, Path(tmp), args.filter_hz, kin.get("kinematics", KINEMATICS))
+            res = run(args.reference, filter_hz=args.filter_hz or None, peer=sto, **kin)
             print(json.dumps({k: v for k, v in res["peaks"].items()}))
         return
-    if args.rra:
-        run(args.reference, filter_hz=args.filter_hz or None, kinematics="subject01_walk1_Kinematics.sto",
-            in_degrees=True)
-    else:
-        run(args.reference, filter_hz=args.filter_hz or None)
+    run(args.reference, filter_hz=args.filter_hz or None, **kin)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@
 
 from ..errors import OsimImportError
 from .convert import OsimImportWarning, convert_osim, import_osim, import_osim_text, write_mjcf
+from .motion_options import opensim_motion_options
 from .report import ConversionReport, MuscleCoordinateError, PathComparison
 
 __all__ = ["import_osim", "import_osim_text", "convert_osim", "write_mjcf", "ConversionReport", "PathComparison",
-           "MuscleCoordinateError", "OsimImportError", "OsimImportWarning"]
+           "MuscleCoordinateError", "OsimImportError", "OsimImportWarning", "opensim_motion_options"]

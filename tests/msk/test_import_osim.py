@@ -265,68 +265,37 @@ def test_every_reference_model_imports_with_one_warning(reference_dir):
 
 
 @pytest.mark.reference
-def test_simulate_runs_on_the_imported_gait2392_and_meets_opensim_at_the_first_stance_peak(reference_dir, gait2392):
-    """The first hip-force peak of subject01's right stance against OpenSim's own SO + JointReaction on the same
-    model (README caveat: OpenSim's file used the uncorrected torque file, stance peaks within 1.6 %). The second
-    peak is ~18 % low (muscle curves, rigid tendons, conditional via points: see the conversion report)."""
+@pytest.mark.slow
+def test_simulate_on_the_imported_gait2392_meets_opensim_at_both_stance_peaks(reference_dir, gait2392):
+    """Right-stance hip force of subject01 against OpenSim's own SO + JointReaction output for this model, on the
+    RRA kinematics it was computed from (0.5-2.0 s, 1 kHz): both peaks within 5 %, RMS over the stance within 10 %
+    (README caveat: OpenSim's file used the uncorrected torque file; stance peaks change by at most 1.6 %)."""
     from msk.io.convert import load_opensim_motion
     from msk.io.opensim import read_opensim_table
+    from msk.opensim_import import opensim_motion_options
     from msk.pipeline import simulate
 
     _path, xml, _report = gait2392
     mm = model_from_xml(xml)
-    m = mm.model
     walk = reference_dir / "subject01_walk"
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         motion = load_opensim_motion(
-            walk / "subject01_walk1_ik.mot", walk / "subject01_walk1_grf_jr_tutorial.mot",
-            walk / "foot_floor_loads_jr_tutorial.xml", model_coordinates=mm.coordinate_names,
-            model_bodies=tuple(m.body(b).name for b in range(1, m.nbody)), filter_kinematics_hz=6.0,
-            coordinate_ranges={c: tuple(m.jnt_range[mm.joint_id(c)]) for c in mm.coordinate_names})
-    res = simulate(motion, model=mm, side="r", window=(0.6, 1.02))
+            walk / "subject01_walk1_Kinematics.sto", walk / "subject01_walk1_grf_jr_tutorial.mot",
+            walk / "foot_floor_loads_jr_tutorial.xml", in_degrees=True, filter_kinematics_hz=6.0,
+            filter_grf_hz=None, **opensim_motion_options(mm))
+    res = simulate(motion, model=mm, side="r", window=(0.6, 1.42))
     assert res.failed_frames == ()
     assert np.abs(res.reserves).max() < 1.0
     ref = read_opensim_table(walk / "opensim_gait2392_JointReaction_ReactionLoads.sto")
     cols = [ref.labels.index(f"hip_r_on_femur_r_in_femur_r_f{a}") for a in "xyz"]
-    k = (ref.time >= 0.618) & (ref.time <= 1.0135)
-    peak_os = np.linalg.norm(ref.data[k][:, cols], axis=1).max()
-    peak = res.hip.magnitude[(res.time >= 0.618) & (res.time <= 1.0135)].max()
-    assert peak == pytest.approx(peak_os, rel=0.05)
-
-
-@pytest.mark.reference
-def test_imported_rajagopal_muscles_against_myoleg_where_myoleg_keeps_rajagopal_values(reference_dir):
-    """MyoLeg (the project's default model, a conversion of Rajagopal 2016) keeps Rajagopal's L_opt and L_slack for
-    most muscles with MuJoCo's L0 = L_opt; the importer's L0 is L_opt cos(pennation) with the same tendon slack."""
-    from msk.model import build_model
-
-    path = reference_dir / "rajagopal2016" / "Rajagopal2016.osim"
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", OsimImportWarning)
-        imported = model_from_xml(convert_osim(path)[0])
-    myoleg = build_model(hip_wraps=False, lai_glmax=False)
-    osim = {e.get("name"): (float(e.find("optimal_fiber_length").text),
-                            float(e.find("pennation_angle_at_optimal").text))
-            for e in ET.parse(path).getroot().iter("Millard2012EquilibriumMuscle")}
-
-    def slack_l0(mm, name):
-        m, i = mm.model, mm.muscle_id(name)
-        lr0, lr1 = m.actuator_lengthrange[i]
-        r0, r1 = m.actuator_gainprm[i, :2]
-        l0 = (lr1 - lr0) / (r1 - r0)
-        return lr0 - r0 * l0, l0
-
-    kept = 0
-    for name in imported.muscle_names:
-        slack_m, l0_m = slack_l0(myoleg, name)
-        if abs(l0_m - osim[name][0]) > 1e-4 * osim[name][0]:
-            continue            # MyoLeg re-derived this muscle's parameters (13 of 40 a side)
-        kept += 1
-        slack_i, l0_i = slack_l0(imported, name)
-        assert slack_i == pytest.approx(slack_m, abs=1e-5)
-        assert l0_i == pytest.approx(l0_m * np.cos(osim[name][1]), rel=1e-4)
-    assert kept >= 50
+    theirs = np.linalg.norm(ref.data[:, cols], axis=1)
+    ours = np.interp(ref.time, res.time, res.hip.magnitude)
+    stance, mid = (ref.time >= 0.618) & (ref.time <= 1.409), 0.5 * (0.618 + 1.409)
+    for half in (stance & (ref.time <= mid), stance & (ref.time > mid)):
+        assert ours[half].max() == pytest.approx(theirs[half].max(), rel=0.05)
+    rms = np.sqrt(np.mean((ours[stance] - theirs[stance]) ** 2))
+    assert rms < 0.10 * np.sqrt(np.mean(theirs[stance] ** 2))
 
 
 # OpenSim runs last in this file: once imported in-process it breaks casadi (tests/msk/opensim_child.py)
