@@ -304,6 +304,12 @@ def read_skeleton(doc: OsimDocument) -> Skeleton:
     frames = _Frames(doc, body_els)
     notes: list[str] = []
     couplers = _couplers(doc)
+    cset = model.find("ConstraintSet")
+    cobjs = cset.find("objects") if cset is not None else None
+    for c in (cobjs if cobjs is not None else []):
+        if isinstance(c.tag, str) and c.tag != "CoordinateCouplerConstraint":
+            notes.append(f"constraint {doc.where(c)} (<{c.tag}>) not converted: only CoordinateCouplerConstraints "
+                         "are")
     joints = _joint_elements(doc)
     coords: dict[str, CoordinateInfo] = {}
     parent_of: dict[str, tuple] = {}
