@@ -4,6 +4,7 @@ centre, marker positions and moment arms against OpenSim's own), and bad input r
 
 from __future__ import annotations
 
+import pickle
 import warnings
 import xml.etree.ElementTree as ET
 
@@ -221,6 +222,8 @@ def test_write_mjcf_writes_a_model_the_pipeline_reads(tmp_path):
     assert isinstance(report, ConversionReport)
     mm = model_from_xml((tmp_path / "pendulum.xml").read_text())
     assert mm.muscle_names == ("m1",)
+    back = pickle.loads(pickle.dumps(mm))          # sweeps ship models to workers by their MJCF
+    assert back.coordinate_names == mm.coordinate_names and back.mass == mm.mass
     assert "# OpenSim import: inline" in (tmp_path / "pendulum.md").read_text()
 
 
