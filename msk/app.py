@@ -113,6 +113,22 @@ def _liner_into(opts: LinerRunOptions, out: Path, time: np.ndarray, force: np.nd
     return summary
 
 
+def run_import_osim(opts, *, stream: TextIO = sys.stdout) -> dict:
+    """``msk import-osim``: write the MJCF of an OpenSim model (and its conversion report), atomically."""
+    from .opensim_import import write_mjcf
+
+    if not Path(opts.osim).is_file():
+        raise MotionFormatError("OpenSim model not found", path=str(opts.osim))
+    t0 = time_module.perf_counter()
+    report = write_mjcf(opts.osim, opts.output, report_md=opts.report)
+    seconds = time_module.perf_counter() - t0
+    stream.write(f"wrote {opts.output}" + (f" and {opts.report}" if opts.report else "") +
+                 f" in {seconds:.2f} s\n")
+    text = report.to_markdown()
+    stream.write("\n".join(text.splitlines()[:12]) + "\n")
+    return {"seconds": seconds}
+
+
 def run_hipstress(opts: HipstressOptions, *, stream: TextIO = sys.stdout) -> dict:
     """``msk hipstress``: the analytic (Iglic) hip-stress model for one radiographic case; prints its report."""
     from contact import hip_stress_case
@@ -134,8 +150,13 @@ def load_motion(opts: SimulateOptions, model) -> tuple:
     if opts.kinematics is not None:
         from .io.convert import load_opensim_motion
 
+        model_kw = {"model_coordinates": model.coordinate_names}
+        if opts.model is not None:  # an imported model: its own coordinates, bodies and ranges
+            from .opensim_import import opensim_motion_options
+
+            model_kw = opensim_motion_options(model)
         motion = load_opensim_motion(opts.kinematics, opts.grf, opts.external_loads, in_degrees=opts.in_degrees,
-                                     time_range=opts.time_range, model_coordinates=model.coordinate_names,
+                                     time_range=opts.time_range, **model_kw,
                                      unknown_coordinates="drop" if opts.ignore_unknown_coordinates else "error")
         if opts.grf is not None:
             return motion, {"ground_reactions": f"measured ({opts.grf})"}
@@ -151,8 +172,19 @@ def load_motion(opts: SimulateOptions, model) -> tuple:
 
 
 def build_run_model(opts: SimulateOptions):
-    """The model the options describe: MyoLeg with the implant sites, wraps, gluteus maximus tendons and scale."""
+    """The model the options describe: MyoLeg with the implant sites, wraps, gluteus maximus tendons and scale, or
+    the user's ``--model`` (an MJCF, or an OpenSim .osim imported on the fly by :mod:`msk.opensim_import`)."""
     from .model import ImplantConfig, SubjectScale, build_model
+
+    if opts.model is not None:
+        from .model import model_from_xml
+
+        path = Path(opts.model)
+        if path.suffix.lower() == ".osim":
+            from .opensim_import import import_osim
+
+            return model_from_xml(import_osim(path))
+        return model_from_xml(path.read_text())
 
     scale = None if opts.mass is None else SubjectScale(mass_kg=opts.mass, height_m=opts.height)
     implant = ImplantConfig(head_radius=opts.liner.head_diameter_mm * 5e-4,
@@ -162,7 +194,9 @@ def build_run_model(opts: SimulateOptions):
                        lai_glmax=not opts.rajagopal_glmax, upper_body=opts.upper_body)
 
 
-def _model_entry(model) -> dict:
+def _model_entry(model, opts: SimulateOptions | None = None) -> dict:
+    if opts is not None and opts.model is not None:
+        return {"name": f"imported: {opts.model}", "upper_body": False, "coordinates": list(model.coordinate_names)}
     scale = model.scale
     return {"name": "MyoLeg (myo-sim)", "upper_body": model.upper_body, "hip_wraps": model.hip_wraps,
             "lai2017_glmax_tendons": model.lai_glmax,
@@ -251,7 +285,7 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
     summary["notes"] = check_residuals(result, model, source=motion.source or motion.name)
     summary["source"] = motion.source or motion.name
     summary.update(grf_entries)
-    summary["model"] = _model_entry(model)
+    summary["model"] = _model_entry(model, opts)
     time = result.time
     cycle = result.cycle_percent if result.cycle_percent is not None else cycle_percent(time)
 

@@ -1,4 +1,5 @@
-"""Command line: ``msk simulate``, ``msk liner``, ``msk hipstress`` — a thin layer over :mod:`msk.app`.
+"""Command line: ``msk simulate``, ``msk liner``, ``msk hipstress``, ``msk import-osim``; a thin layer over
+:mod:`msk.app`.
 
 Every command turns its arguments into a frozen options value (:mod:`msk.options`, validated there, before any
 model is built) and hands it to :mod:`msk.app`; :class:`~msk.errors.MskError` /
@@ -86,6 +87,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="subject height [m] (scales lengths; needs --mass)")
     s.add_argument("--myoleg-paths", action="store_true",
                    help="use MyoLeg's own muscle paths (without the restored Rajagopal hip wrap surfaces)")
+    s.add_argument("--model", type=Path, default=None,
+                   help="your model instead of MyoLeg: an MJCF .xml (e.g. from msk import-osim) or an OpenSim .osim")
     s.add_argument("--no-upper-body", dest="upper_body", action="store_false",
                    help="the legs-only model (MyoLeg's torso welded to the pelvis, no arms), as before the lumbar "
                         "joint and arms were added: reproduces earlier results")
@@ -131,6 +134,15 @@ def build_parser() -> argparse.ArgumentParser:
     _add_implant_args(ln)
     _add_output_args(ln, "out-liner")
 
+    io = sub.add_parser("import-osim", help="convert an OpenSim model (.osim) to MJCF for --model",
+                        description="Convert an OpenSim 4 model to an MJCF that msk simulate --model accepts: bodies, "
+                        "joints (spline couplings fitted), muscles with their paths and wraps, markers. Writes a "
+                        "conversion report of what was approximated with --report.")
+    io.add_argument("osim", type=Path, help="OpenSim model file")
+    io.add_argument("-o", "--output", type=Path, required=True, help="MJCF file to write (.xml)")
+    io.add_argument("--report", type=Path, default=None, help="markdown conversion report to write")
+    io.add_argument("--overwrite", action="store_true", help="replace an existing output file")
+
     h = sub.add_parser("hipstress", help="analytic hip-stress model (Iglic) for one radiographic case")
     h.add_argument("--force", type=_positive(float), required=True, help="resultant hip force R [N]")
     h.add_argument("--inclination-deg", type=float, required=True,
@@ -162,7 +174,7 @@ def options_from_args(args: argparse.Namespace):
             time_range=None if args.time_range is None else tuple(args.time_range), start=args.start,
             end=args.end, side=args.side,
             frames=args.frames, mass=args.mass, height=args.height, myoleg_paths=args.myoleg_paths,
-            upper_body=args.upper_body,
+            upper_body=args.upper_body, model=args.model,
             rajagopal_glmax=args.rajagopal_glmax, criterion=args.criterion.replace("-", "_"), hip=args.hip,
             contact=args.liner, liner=_liner_options(args),
             natural=o.NaturalHipOptions(femoral_head_radius_mm=args.femoral_head_radius_mm, ce_deg=args.ce_deg),
@@ -173,6 +185,8 @@ def options_from_args(args: argparse.Namespace):
                                  joint=args.joint, joint_on=args.joint_on, joint_frame=args.joint_frame,
                                  frame=args.frame, body_weight=args.body_weight, side=args.side,
                                  liner=_liner_options(args), out=args.out, overwrite=args.overwrite, quiet=args.quiet)
+    if args.command == "import-osim":
+        return o.ImportOsimOptions(osim=args.osim, output=args.output, report=args.report, overwrite=args.overwrite)
     return o.HipstressOptions(force=args.force, inclination_deg=args.inclination_deg, ce_deg=args.ce_deg,
                               head_radius_mm=args.head_radius_mm, mass=args.mass)
 
@@ -226,6 +240,8 @@ def _run(args: argparse.Namespace) -> int:
             app.run_liner(opts, stream=sys.stdout)
         elif args.command == "hipstress":
             app.run_hipstress(opts, stream=sys.stdout)
+        elif args.command == "import-osim":
+            app.run_import_osim(opts, stream=sys.stdout)
     except (MskError, ContactError) as exc:
         print(f"msk {args.command}: error: {exc}", file=sys.stderr)
         return 2

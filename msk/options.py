@@ -14,7 +14,7 @@ from pathlib import Path
 from .errors import MskError
 
 __all__ = ["OptionError", "LinerOptions", "NaturalHipOptions", "ReplayOptions", "SimulateOptions",
-           "LinerRunOptions", "HipstressOptions", "SIDES", "CRITERIA", "BUILTIN_NAMES"]
+           "LinerRunOptions", "HipstressOptions", "ImportOsimOptions", "SIDES", "CRITERIA", "BUILTIN_NAMES"]
 
 SIDES = ("r", "l")
 CRITERIA = ("activation", "min_hip_force")
@@ -130,6 +130,7 @@ class SimulateOptions:
     myoleg_paths: bool = False
     rajagopal_glmax: bool = False
     upper_body: bool = True
+    model: Path | None = None
     criterion: str = "activation"
     hip: str = "tha"
     contact: bool = True
@@ -149,6 +150,11 @@ class SimulateOptions:
             raise OptionError("--grf/--external-loads go with --kinematics")
         if (self.grf is None) != (self.external_loads is None):
             raise OptionError("--grf and --external-loads go together (the xml names the --grf columns)")
+        if self.model is not None and Path(self.model).suffix.lower() not in (".xml", ".osim"):
+            raise OptionError(f"--model must be an MJCF .xml or an OpenSim .osim file, got {self.model}")
+        if self.model is not None and self.mass is not None:
+            raise OptionError("--mass/--height scale the built-in MyoLeg model; an imported --model is used as given "
+                              "(scale it in OpenSim before importing)")
         if self.side not in SIDES:
             raise OptionError(f"side must be one of {SIDES}, got {self.side!r}")
         if self.criterion not in CRITERIA:
@@ -217,3 +223,19 @@ class HipstressOptions:
     ce_deg: float
     head_radius_mm: float = 25.0
     mass: float | None = None
+
+
+@dataclass(frozen=True)
+class ImportOsimOptions:
+    """``msk import-osim``: an OpenSim model file, the MJCF to write and an optional markdown report."""
+
+    osim: Path
+    output: Path
+    report: Path | None = None
+    overwrite: bool = False
+
+    def __post_init__(self) -> None:
+        if Path(self.output).suffix.lower() != ".xml":
+            raise OptionError(f"-o must name an .xml file, got {self.output}")
+        if Path(self.output).exists() and not self.overwrite:
+            raise OptionError(f"{self.output} exists; pass --overwrite to replace it")

@@ -289,3 +289,29 @@ def test_a_builtin_motion_re_runs_from_the_files_it_wrote(tmp_path):
     t1, v1 = _hip_columns(again)
     np.testing.assert_allclose(t1, t0, rtol=0, atol=1e-12)
     np.testing.assert_allclose(v1, v0, rtol=1e-8, atol=1e-6)
+
+
+def test_import_osim_then_simulate_with_the_imported_model(tmp_path, reference_dir):
+    """msk import-osim writes an MJCF (and its report) that msk simulate --model runs on the model's own trial."""
+    r = reference_dir / "subject01_walk"
+    xml, md = tmp_path / "gait2392.xml", tmp_path / "gait2392.md"
+    with pytest.warns(UserWarning, match="mesh"):  # the .vtp bone meshes are left out, said once
+        assert main(["import-osim", str(r / "gait2392_subject01.osim"), "-o", str(xml), "--report", str(md)]) == 0
+    assert xml.is_file() and "Dependent joints" in md.read_text()
+    out = tmp_path / "run"
+    with pytest.warns(UserWarning, match="pelvis residual"):
+        assert main(["simulate", "--model", str(xml), "--kinematics", str(r / "subject01_walk1_ik.mot"),
+                     "--grf", str(r / "subject01_walk1_grf.mot"),
+                     "--external-loads", str(r / "subject01_walk1_grf.xml"), "--time-range", "0.6", "1.0",
+                     "--out", str(out), "--quiet", "--no-replay", "--no-liner"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["model"]["name"].startswith("imported") and summary["max_reserve_nm"] < 5.0
+
+
+def test_import_osim_refuses_a_file_that_is_no_opensim_model(tmp_path, capsys):
+    bad = tmp_path / "not_a_model.osim"
+    bad.write_text("<?xml version='1.0'?><html><body>hello</body></html>")
+    out = tmp_path / "m.xml"
+    assert main(["import-osim", str(bad), "-o", str(out)]) == 2
+    assert "not_a_model.osim" in capsys.readouterr().err
+    assert not out.exists()
