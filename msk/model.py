@@ -24,6 +24,8 @@ import mujoco
 import numpy as np
 
 from .errors import UnknownCoordinateError, UnknownNameError
+from .implant import Implant as ImplantConfig
+from .implant import apply_implant
 
 __all__ = ["load_myoleg_spec", "build_model", "model_from_xml", "default_model", "MskModel", "ImplantConfig",
            "cup_axis_in_pelvis", "ROOT_DOF_NAMES", "SIDES"]
@@ -78,26 +80,6 @@ def load_myoleg_spec() -> mujoco.MjSpec:
 
     with quiet_empty_prefix_warning():
         return myo_sim.load_spec(MYOLEG_NAME)
-
-
-@dataclass(frozen=True)
-class ImplantConfig:
-    """Implant pieces added to the model as sites (they change no dynamics).
-
-    head_radius: [m] femoral head radius (28 mm head -> 0.014).
-    cup_inclination_deg, cup_anteversion_deg: radiographic cup angles (Murray 1993) in the pelvis frame.
-    """
-
-    head_radius: float = 0.014
-    cup_inclination_deg: float = 40.0
-    cup_anteversion_deg: float = 15.0
-
-    def __post_init__(self) -> None:
-        if not (np.isfinite(self.head_radius) and 0.005 < self.head_radius < 0.04):
-            raise ValueError(f"head_radius {self.head_radius!r} m is outside (0.005, 0.04) m")
-        for name, lo in (("cup_inclination_deg", 0.0), ("cup_anteversion_deg", -90.0)):
-            if not (np.isfinite(getattr(self, name)) and lo <= getattr(self, name) <= 90.0):
-                raise ValueError(f"{name} {getattr(self, name)!r} is outside [{lo:g}, 90] degrees")
 
 
 def cup_axis_in_pelvis(inclination_deg: float, anteversion_deg: float, side: str) -> np.ndarray:
@@ -211,6 +193,8 @@ def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool
         from .scaling import scale_spec
 
         scale_spec(spec, scale)
+    # after scaling: the implant's millimetres are the scaled subject's (msk.implant)
+    apply_implant(spec, implant, length_ratio=1.0 if scale is None else scale.length_ratio)
     _add_implant_sites(spec, implant)
     return spec
 
