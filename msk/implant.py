@@ -36,6 +36,7 @@ attachments stay on their bones, masses and inertias are unchanged; the femoral 
 from __future__ import annotations
 
 import dataclasses
+import numbers
 from dataclasses import dataclass
 
 import numpy as np
@@ -43,7 +44,8 @@ import numpy as np
 from .errors import MskError
 
 __all__ = ["Implant", "ImplantError", "ImplantGeometry", "HEAD_SIZE_SHIFT_MM", "LINER_MATERIALS", "REACH_LIMIT_MM",
-           "NATIVE_FEMUR_R", "NativeFemur", "apply_implant", "measure_native_femur", "native_femur"]
+           "NATIVE_FEMUR_R", "NativeFemur", "apply_implant", "implant_with_offset_change", "measure_native_femur",
+           "native_femur"]
 
 
 class ImplantError(MskError, ValueError):
@@ -206,7 +208,9 @@ class Implant:
 
     def __post_init__(self) -> None:
         _side(self.side)
-        if not (isinstance(self.head_radius, int | float) and np.isfinite(self.head_radius)
+        if isinstance(self.head_radius, numbers.Real) and not isinstance(self.head_radius, bool):
+            object.__setattr__(self, "head_radius", float(self.head_radius))
+        if not (isinstance(self.head_radius, numbers.Real) and np.isfinite(self.head_radius)
                 and 0.005 < self.head_radius < 0.04):
             raise ImplantError(f"Implant.head_radius {self.head_radius!r} m is outside (0.005, 0.04) m "
                                "(head diameter 10-80 mm)")
@@ -219,9 +223,10 @@ class Implant:
         for name, (lo, hi) in {"neck_length_mm": (-REACH_LIMIT_MM["neck_length"], REACH_LIMIT_MM["neck_length"]),
                                **_LIMITS}.items():
             v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int | float) or not (np.isfinite(v) and lo <= v <= hi):
+            if isinstance(v, bool) or not isinstance(v, numbers.Real) or not (np.isfinite(v) and lo <= v <= hi):
                 raise ImplantError(f"Implant.{name} = {v!r} is outside [{lo:g}, {hi:g}]"
                                    + (" (beyond the stem's reach)" if name == "neck_length_mm" else ""))
+            object.__setattr__(self, name, float(v))  # numpy scalars and ints: one type, one hash
         reach = 1e3 * float(np.linalg.norm(self.head_shift_in_femur()))
         if reach > REACH_LIMIT_MM["head_centre"]:
             raise ImplantError(f"Implant head centre is {reach:.1f} mm from the native head centre, beyond the "
@@ -330,6 +335,27 @@ class Implant:
 
 #: [m] MyoLeg's right hip centre (femur_r body pos) in the pelvis frame, for the acetabular offset.
 _MYOLEG_HIP_R = (-0.056276, -0.07849, 0.07726)
+
+
+def implant_with_offset_change(offset_change_mm: float, *, base: Implant | None = None) -> Implant:
+    """``base`` with the CCD-angle and neck-length changes that change the femoral offset by ``offset_change_mm``
+    and keep the leg length (a high- / low-offset stem); 2-D Newton on the closed-form geometry."""
+    base = Implant() if base is None else base
+    g0 = base.geometry()
+    target = np.array([g0.femoral_offset + 1e-3 * offset_change_mm, g0.leg_length_change])
+    x = np.array([base.neck_shaft_angle_change_deg, base.neck_length_mm])
+
+    def f(x):
+        g = dataclasses.replace(base, neck_shaft_angle_change_deg=float(x[0]), neck_length_mm=float(x[1])).geometry()
+        return np.array([g.femoral_offset, g.leg_length_change]) - target
+
+    for _ in range(20):
+        r = f(x)
+        if np.abs(r).max() < 1e-12:
+            break
+        jac = np.column_stack([(f(x + h) - r) / 1e-4 for h in np.eye(2) * 1e-4])
+        x = x - np.linalg.solve(jac, r)
+    return dataclasses.replace(base, neck_shaft_angle_change_deg=float(x[0]), neck_length_mm=float(x[1]))
 
 
 # ---------------------------------------------------------------------------------------------------- the MjSpec edit

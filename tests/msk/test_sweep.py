@@ -1,0 +1,211 @@
+"""Sweep engine: inputs refused before work, serial and LocalCluster agree bit for bit, failures kept apart,
+and the offset physics on an upright one-legged stance."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import msk
+from msk.implant import Implant, implant_with_offset_change
+from msk.sweep import SweepError, compare, grid, implants_from_rows, read_grid_file, stance_peaks
+
+# ------------------------------------------------------------------------------------------ refused before any work
+
+
+def test_unknown_parameter_names_are_refused_with_the_valid_ones(tmp_path):
+    with pytest.raises(SweepError, match="unknown parameter 'neck_lenght_mm'.*valid parameters: .*neck_length_mm"):
+        grid(neck_lenght_mm=[-4, 0, 4])
+    out = tmp_path / "never"
+    with pytest.raises(SweepError, match="configuration 1: unknown parameter 'offset'"):
+        compare(["gait"], [{}, {"offset": 3}], out, scheduler="serial")
+    assert not out.exists()  # nothing started
+
+
+def test_grid_file_typos_are_refused_naming_the_column(tmp_path):
+    csv = tmp_path / "g.csv"
+    csv.write_text("label,neck_length_mm,head_sise\nref,0,M\n")
+    with pytest.raises(SweepError, match=r"g.csv, line 1: unknown column 'head_sise'; valid columns: .*head_size"):
+        read_grid_file(csv)
+    toml = tmp_path / "g.toml"
+    toml.write_text("[grid]\nneck_length_mm = [-4, 0]\ncup_inclination = [40]\n")
+    with pytest.raises(SweepError, match=r"\[grid\]: unknown parameter 'cup_inclination'"):
+        compare(["gait"], toml, tmp_path / "out", scheduler="serial")
+    assert not (tmp_path / "out").exists()
+
+
+def test_grid_files_read_rows_and_products(tmp_path):
+    csv = tmp_path / "g.csv"
+    csv.write_text("# offsets\nlabel,neck_length_mm,head_size\nshort,-4,S\nlong,4,L\n")
+    implants, labels = implants_from_rows(read_grid_file(csv))
+    assert labels == ["short", "long"]
+    assert implants[0] == Implant(neck_length_mm=-4.0, head_size="S")
+    toml = tmp_path / "g.toml"
+    toml.write_text("[grid]\nneck_length_mm = [-4, 0, 4]\nhead_size = ['S', 'L']\n\n"
+                    "[[config]]\nlabel = 'varus'\nneck_shaft_angle_change_deg = -5\n")
+    rows = read_grid_file(toml)
+    assert len(rows) == 7 and rows[-1] == {"label": "varus", "neck_shaft_angle_change_deg": -5}
+
+
+@pytest.mark.parametrize("row, match", [
+    ({"neck_length_mm": 14}, "configuration 0 \\(neck_length_mm=14\\).*reach"),
+    ({"head_size": "XL"}, "head_size 'XL'"),
+    ({"cup_inclination_deg": 100}, "cup_inclination_deg = 100.0 is outside \\[0, 90\\]"),
+    ({"neck_length_mm": "long"}, "'neck_length_mm' has the value 'long', not a number"),
+])
+def test_bad_values_are_refused_before_work(tmp_path, row, match):
+    with pytest.raises(SweepError, match=match):
+        compare(["gait"], [row], tmp_path / "out", scheduler="serial")
+    assert not (tmp_path / "out").exists()
+
+
+def test_other_inputs_are_refused(tmp_path):
+    with pytest.raises(SweepError, match="unknown built-in motion 'walk'"):
+        compare(["walk"], [{}], tmp_path / "a", scheduler="serial")
+    with pytest.raises(SweepError, match="scheduler must be"):
+        compare(["gait"], [{}], tmp_path / "b", scheduler="localhost")
+    with pytest.raises(SweepError, match="reference 3"):
+        compare(["gait"], [{}], tmp_path / "c", scheduler="serial", reference=3)
+
+
+def test_stance_peaks_halves_of_the_longest_stance():
+    t = np.linspace(0.0, 1.0, 101)
+    grf = np.where((t >= 0.1) & (t <= 0.7), 600.0, 0.0)  # stance 0.1-0.7 s, mid 0.4 s
+    f = 100 + 200 * np.exp(-((t - 0.2) / 0.03) ** 2) + 250 * np.exp(-((t - 0.6) / 0.03) ** 2)
+    f[90] = 900.0  # swing: ignored
+    first, second = stance_peaks(t, f, grf)
+    assert first == pytest.approx(300.0) and second == pytest.approx(350.0)
+    assert np.isnan(stance_peaks(t, f, np.zeros_like(t))[0])
+
+
+# ------------------------------------------------------------------------------------------ execution
+
+
+def _read(path):
+    return path.read_text().splitlines()
+
+
+def _without_seconds(lines):
+    head = lines[0].split(",")
+    k = head.index("seconds")
+    return [",".join(v for i, v in enumerate(line.split(",")) if i != k) for line in lines]
+
+
+@pytest.mark.slow
+def test_serial_and_local_cluster_give_bit_identical_tables(tmp_path):
+    configs = [{}, {"neck_length_mm": 4.0, "head_size": "L"}]
+    kw = dict(n_frames=8, progress=False, stream=None)
+    a = compare(["one-leg-stance"], configs, tmp_path / "serial", scheduler="serial", **kw)
+    b = compare(["one-leg-stance"], configs, tmp_path / "cluster", scheduler=None, n_workers=2, **kw)
+    assert a.mode == "serial" and b.mode == "LocalCluster" and not a.failed and not b.failed
+    assert _without_seconds(_read(a.out_dir / "compare.csv")) == _without_seconds(_read(b.out_dir / "compare.csv"))
+    for case in (a.out_dir / "cases").iterdir():
+        for f in case.glob("*.csv"):
+            assert f.read_bytes() == (b.out_dir / "cases" / case.name / f.name).read_bytes(), f
+    for name in ("compare.md", "compare_hip_force.png", "compare_metrics.png"):
+        assert (b.out_dir / name).is_file()
+
+
+def test_a_failed_configuration_is_reported_and_the_others_kept(tmp_path, monkeypatch):
+    import msk.sweep as sweep
+
+    real = sweep._run_case
+
+    def flaky(case, side, params, t0):
+        if case.implant.neck_length_mm == 4.0:
+            raise FloatingPointError("synthetic failure")
+        return real(case, side, params, t0)
+
+    monkeypatch.setattr(sweep, "_run_case", flaky)
+    c = compare(["one-leg-stance"], [{}, {"neck_length_mm": 4.0}], tmp_path / "o", scheduler="serial", n_frames=8,
+                liner=False, progress=False, stream=None)
+    assert [r.label for r in c.failed] == ["neck_length=4"]
+    assert "synthetic failure" in c.failed[0].error and "neck_length_mm=4.0" in c.failed[0].error
+    rows = _read(c.out_dir / "compare.csv")
+    assert len(rows) == 3 and "synthetic failure" in rows[2] and rows[1].endswith(",")  # reference row: no error
+    assert (c.out_dir / "cases" / "reference__one-leg-stance" / "hip_contact.csv").is_file()
+
+
+# ------------------------------------------------------------------------------------------ offset physics
+
+
+@pytest.fixture(scope="module")
+def upright_stance():
+    """Static stance on the right foot with the pelvis level and upright and the stance hip neutral, so the
+    abductors hold the pelvis (the built-in one-leg stance is not used here: its solved pose rolls the pelvis by
+    ~45 deg and needs no abduction moment); ground reaction from the reference model's whole-body statics."""
+    from msk.motions.grf import with_ground_reactions
+
+    ref = msk.default_model()
+    m = msk.builtin_motion("one-leg-stance", n_frames=8, model=ref)
+    c = m.coordinates.copy()
+    for name in ("hip_adduction_r", "ankle_angle_r"):
+        c[:, m.coordinate_names.index(name)] = 0.0
+    # world_from_pelvis upright: pelvis x (anterior) -> world -y, y (superior) -> world z, z (right) -> world -x
+    upright = np.tile(np.array([[0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]), (m.n_frames, 1, 1))
+    still = msk.Motion(m.time, m.coordinate_names, c, m.pelvis_position, upright, (), "upright-stance")
+    return with_ground_reactions(ref, still, ("r",), np.ones((m.n_frames, 1)))
+
+
+def test_hip_force_rises_as_offset_falls_at_constant_leg_length(upright_stance):
+    """Same kinematics and loads; offset -6/-3/0/+3 mm by CCD and neck length with the leg length kept: the
+    abduction demand is the same, the abductor lever grows with offset, so the gluteus medius force and the hip
+    force fall as the offset grows (in this model the effect is small: the psoas is stretched passively as the
+    femur moves away from the pelvis, ~15 N/mm)."""
+    from msk.model import build_model
+
+    hip, glmed = [], []
+    for delta in (-6.0, -3.0, 0.0, 3.0):
+        model = build_model(implant=implant_with_offset_change(delta))
+        r = msk.simulate(upright_stance, model=model)
+        hip.append(r.hip.magnitude_bw[3])
+        glmed.append(sum(r.muscle_solution.forces[3, model.muscle_id(f"glmed{k}_r")] for k in (1, 2, 3)))
+    assert np.all(np.diff(hip) < 0), hip
+    assert np.all(np.diff(glmed) < 0), glmed
+
+
+def test_glmed_moment_arm_grows_by_the_geometric_amount():
+    """Finite-difference dL/dq_adduction of gluteus medius on the edited model against the line geometry: for a
+    straight muscle from P (pelvis) to Q (femur), dL/dq = -a.((Q - J) x e) about the adduction axis a through
+    the joint J, e = (P - Q)/|P - Q|. Moving the head (J) by d in the femur is Q -> Q - d relative to the joint,
+    with P fixed: the moment arm changes by the difference of the two cross products (native sites, neutral
+    pose, femur frame)."""
+    import mujoco
+
+    from msk.model import build_model
+
+    native = msk.default_model()
+    d0 = mujoco.MjData(native.model)
+    mujoco.mj_kinematics(native.model, d0)
+
+    def fd_arm(model, name, h=1e-5):
+        d = mujoco.MjData(model.model)
+        q = model.model.qpos0.copy()
+        adr = model.model.jnt_qposadr[model.joint_id("hip_adduction_r")]
+        out = []
+        for s in (1, -1):
+            d.qpos[:] = q
+            d.qpos[adr] += s * h
+            mujoco.mj_fwdPosition(model.model, d)
+            out.append(d.actuator_length[model.muscle_id(name)])
+        return (out[0] - out[1]) / (2 * h)
+
+    femur = native.body_id("femur_r")
+    rot = d0.xmat[femur].reshape(3, 3)
+    axis = native.model.jnt_axis[native.joint_id("hip_adduction_r")]
+    for delta in (-4.0, 4.0):
+        implant = implant_with_offset_change(delta)
+        edited = build_model(implant=implant)
+        for k in (1, 2, 3):
+            name = f"glmed{k}_r"
+            hip = d0.xpos[femur]
+            p = rot.T @ (d0.site_xpos[native.site_id(f"glmed{k}-P1_r")] - hip)  # femur frame, from the joint
+            q = rot.T @ (d0.site_xpos[native.site_id(f"glmed{k}-P2_r")] - hip)
+
+            def arm(p, q):
+                return -axis @ np.cross(q, (p - q) / np.linalg.norm(p - q))
+
+            predicted = arm(p, q - implant.head_shift_in_femur()) - arm(p, q)
+            change = fd_arm(edited, name) - fd_arm(native, name)
+            assert np.sign(change) == np.sign(delta)  # more offset, longer abductor lever
+            assert change == pytest.approx(predicted, rel=0.05), (name, delta)
