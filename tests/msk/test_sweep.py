@@ -86,9 +86,11 @@ def _read(path):
 
 
 def _without_seconds(lines):
-    head = lines[0].split(",")
-    k = head.index("seconds")
-    return [",".join(v for i, v in enumerate(line.split(",")) if i != k) for line in lines]
+    import csv
+
+    rows = list(csv.reader(lines))
+    k = rows[0].index("seconds")
+    return [[v for i, v in enumerate(row) if i != k] for row in rows]
 
 
 @pytest.mark.slow
