@@ -211,3 +211,18 @@ def test_glmed_moment_arm_grows_by_the_geometric_amount():
             change = fd_arm(edited, name) - fd_arm(native, name)
             assert np.sign(change) == np.sign(delta)  # more offset, longer abductor lever
             assert change == pytest.approx(predicted, rel=0.05), (name, delta)
+
+
+def test_main_compare_parses_lists_into_a_grid(tmp_path):
+    import io
+
+    from msk.sweep import main_compare
+
+    out = tmp_path / "cli"
+    stream = io.StringIO()
+    code = main_compare(["--motion", "one-leg-stance", "--neck-length-mm", "0", "4", "--head-size", "M", "--frames",
+                         "8", "--no-liner", "--scheduler", "serial", "--out", str(out), "--quiet"], stream=stream)
+    assert code == 0 and "2 runs (serial)" in stream.getvalue()
+    assert len(_read(out / "compare.csv")) == 3
+    with pytest.raises(SystemExit):
+        main_compare(["--neck-lenght-mm", "4", "--out", str(tmp_path / "x")], stream=stream)
