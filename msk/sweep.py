@@ -13,11 +13,12 @@ pickles to ~28 MB; MjData is never shipped), runs :func:`msk.simulate`, the line
 * ``DIR/cases/<label>__<motion>/``: ``hip_contact.csv``, ``liner_contact.csv``, ``taper.csv``, ``summary.json``.
 
 Execution: ``scheduler=None`` starts a :class:`distributed.LocalCluster` of single-threaded worker processes
-sized to the machine, bound to 127.0.0.1 with no dashboard (nothing listens on another interface);
-``scheduler="tcp://host:port"`` uses an existing cluster; ``scheduler="serial"`` runs in this process. Each task
-limits BLAS/OpenMP to one thread (as Dask's worker processes do), so the tables are bit-identical whatever the
-mode. A task that fails returns its error with its parameters; the others are kept, and the failure is listed in
-``compare.csv`` (``error`` column) and in :attr:`Comparison.failed`.
+sized to the machine, scheduler, workers and dashboard bound to 127.0.0.1 (nothing listens on another interface;
+checked with ``ss -ltn``); ``scheduler="tcp://host:port"`` uses an existing cluster; ``scheduler="serial"`` runs
+in this process. Every task is a pure function of its (implant, motion) value, so the tables are bit-identical
+whatever the mode (tested: serial against a two-worker LocalCluster). A task that fails returns its error with
+its parameters; the others are kept, and the failure is listed in ``compare.csv`` (``error`` column) and in
+:attr:`Comparison.failed`.
 """
 
 from __future__ import annotations
@@ -285,12 +286,6 @@ def glmed_moment_arm(model, qpos: np.ndarray, side: str) -> float:
     return float(np.mean([moment[model.muscle_id(f"glmed{k}_{side}"), dof] for k in (1, 2, 3)]))
 
 
-def _limit_threads():
-    """One BLAS / OpenMP thread, as in Dask's worker processes (bit-identical results in every mode)."""
-    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-        os.environ.setdefault(var, "1")
-
-
 def run_case(case: CaseSpec, side: str = "r") -> CaseResult:
     """Run one task (see the module docstring); never raises: a failure comes back in :attr:`CaseResult.error`."""
     t0 = time_module.perf_counter()
@@ -496,7 +491,6 @@ def _bar(total: int, enabled: bool):
 
 
 def _execute(cases, side, scheduler, n_workers, progress) -> tuple[list[CaseResult], str]:
-    _limit_threads()
     bar = _bar(len(cases), progress)
     try:
         if scheduler == "serial":
@@ -511,7 +505,7 @@ def _execute(cases, side, scheduler, n_workers, progress) -> tuple[list[CaseResu
         if scheduler is None:
             n = n_workers or min(len(cases), os.cpu_count() or 1)
             cluster = LocalCluster(n_workers=max(1, n), threads_per_worker=1, processes=True, host="127.0.0.1",
-                                   dashboard_address=None, silence_logs=40)
+                                   dashboard_address="127.0.0.1:0", silence_logs=40)
         try:
             with Client(cluster if cluster is not None else scheduler) as client:
                 futures = [client.submit(run_case, c, side, pure=False) for c in cases]
