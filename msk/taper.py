@@ -120,7 +120,7 @@ class TaperLoads:
         return np.linalg.norm(self.bending_moment, axis=1)
 
     def table(self) -> tuple[list[str], np.ndarray]:
-        """Columns for :func:`msk.record.tables.write_csv` (SI)."""
+        """(column names, values (n, 6)) for a per-frame table (SI: N, N m)."""
         names = ["taper_axial_force", "taper_shear_force", "taper_bending_moment_x", "taper_bending_moment_y",
                  "taper_bending_moment_z", "taper_bending_moment"]
         return names, np.column_stack([self.axial_force, self.shear_force, self.bending_moment,
