@@ -615,7 +615,8 @@ def _plots(c: Comparison) -> None:
             if r.motion_name == name:
                 ax.plot(r.cycle_percent, r.hip_force_bw, lw=1.2, label=r.label)
         ax.set(title=f"Hip contact force, {name}", xlabel="cycle [%]", ylabel="|F| [%BW]")
-        ax.legend(fontsize=6)
+        if ax.get_lines():
+            ax.legend(fontsize=6)
     fig.tight_layout()
     with atomic_path(c.out_dir / "compare_hip_force.png") as tmp:
         fig.savefig(tmp, format="png", dpi=120)
@@ -643,7 +644,8 @@ def _plots(c: Comparison) -> None:
         ax.set_xlabel(x_name or "configuration", fontsize=7)
     for ax in axes.ravel()[len(metrics):]:
         ax.axis("off")
-    axes[0, 0].legend(fontsize=6)
+    if axes[0, 0].get_lines():
+        axes[0, 0].legend(fontsize=6)
     fig.tight_layout()
     with atomic_path(c.out_dir / "compare_metrics.png") as tmp:
         fig.savefig(tmp, format="png", dpi=110)

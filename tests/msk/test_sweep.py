@@ -99,7 +99,8 @@ def test_serial_and_local_cluster_give_bit_identical_tables(tmp_path):
     kw = dict(n_frames=8, progress=False, stream=None)
     a = compare(["one-leg-stance"], configs, tmp_path / "serial", scheduler="serial", **kw)
     b = compare(["one-leg-stance"], configs, tmp_path / "cluster", scheduler=None, n_workers=2, **kw)
-    assert a.mode == "serial" and b.mode == "LocalCluster" and not a.failed and not b.failed
+    assert a.mode == "serial" and b.mode == "LocalCluster"
+    assert not a.failed and not b.failed, [r.error for r in a.failed + b.failed]
     assert _without_seconds(_read(a.out_dir / "compare.csv")) == _without_seconds(_read(b.out_dir / "compare.csv"))
     for case in (a.out_dir / "cases").iterdir():
         for f in case.glob("*.csv"):
