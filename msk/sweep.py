@@ -23,6 +23,7 @@ its parameters; the others are kept, and the failure is listed in ``compare.csv`
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import itertools
 import math
@@ -471,6 +472,27 @@ def compare(motions, configs, out_dir: str | os.PathLike[str], *, scheduler: str
     return comparison
 
 
+@contextlib.contextmanager
+def _worker_environment():
+    """Start LocalCluster workers with ``LD_LIBRARY_PATH`` free of folders holding another libcasadi.
+
+    ``import opensim`` prepends its own folder (with a bundled, incompatible casadi) to ``LD_LIBRARY_PATH`` for
+    child processes; workers spawned after it fail to import casadi ("undefined symbol"). The dynamic loader reads
+    the variable when a process starts, so it is cleaned in this process while the workers are spawned, then
+    restored.
+    """
+    path = os.environ.get("LD_LIBRARY_PATH")
+    if not path:
+        yield
+        return
+    keep = [p for p in path.split(os.pathsep) if not (p and any(Path(p).glob("libcasadi*")))]
+    os.environ["LD_LIBRARY_PATH"] = os.pathsep.join(keep)
+    try:
+        yield
+    finally:
+        os.environ["LD_LIBRARY_PATH"] = path
+
+
 def _prepare_out(path: Path, *, overwrite: bool) -> Path:
     from .errors import OutputExistsError
 
@@ -504,8 +526,9 @@ def _execute(cases, side, scheduler, n_workers, progress) -> tuple[list[CaseResu
         cluster = None
         if scheduler is None:
             n = n_workers or min(len(cases), os.cpu_count() or 1)
-            cluster = LocalCluster(n_workers=max(1, n), threads_per_worker=1, processes=True, host="127.0.0.1",
-                                   dashboard_address="127.0.0.1:0", silence_logs=40)
+            with _worker_environment():
+                cluster = LocalCluster(n_workers=max(1, n), threads_per_worker=1, processes=True, host="127.0.0.1",
+                                       dashboard_address="127.0.0.1:0", silence_logs=40)
         try:
             with Client(cluster if cluster is not None else scheduler) as client:
                 futures = [client.submit(run_case, c, side, pure=False) for c in cases]
