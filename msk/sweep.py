@@ -658,13 +658,16 @@ def _plots(c: Comparison) -> None:
             if x_name is not None and all(isinstance(row[ci[x_name]], int | float) for row in rows):
                 rows.sort(key=lambda row: row[ci[x_name]])
                 x = [row[ci[x_name]] for row in rows]
-            else:
+            elif len(rows) <= 12:
                 x = [row[ci["label"]] for row in rows]
+            else:  # too many labels to print: the row order of compare.csv
+                x = list(range(len(rows)))
             y = [np.nan if row[ci[metric]] is None else row[ci[metric]] for row in rows]
             ax.plot(x, y, "o-", label=name)
         ax.set_title(metric, fontsize=8)
         ax.tick_params(labelsize=6, axis="x", rotation=0 if x_name else 60)
-        ax.set_xlabel(x_name or "configuration", fontsize=7)
+        ax.set_xlabel(x_name or ("configuration" if len(c.rows) <= 12 * len(motions) else "row of compare.csv"),
+                      fontsize=7)
     for ax in axes.ravel()[len(metrics):]:
         ax.axis("off")
     if axes[0, 0].get_lines():
