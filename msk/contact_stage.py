@@ -20,7 +20,8 @@ import numpy as np
 from .options import LinerOptions, NaturalHipOptions
 
 __all__ = ["BearingSurface", "ContactTable", "ContactStageResult", "liner_stage", "natural_hip_stage",
-           "pelvis_from_femur", "liner_summary", "peak_frame", "liner_entry"]
+           "pelvis_from_femur", "liner_summary", "peak_frame", "liner_entry", "implant_liner_geometry",
+           "implant_liner_law"]
 
 
 @dataclass(frozen=True)
@@ -128,6 +129,31 @@ def liner_stage(force_pelvis: np.ndarray, time_s: np.ndarray, liner: LinerOption
                              pelvis_from_liner(liner.cup_inclination_deg, liner.cup_anteversion_deg, side))
     return ContactStageResult("liner", series, surface, MappingProxyType(summary), (),
                               float(series.bearing_area), seconds)
+
+
+def implant_liner_geometry(implant):
+    """The liner of an :class:`msk.model.implant.Implant` as :class:`contact.LinerGeometry` (raises
+    :class:`msk.model.implant.ImplantError` when the contact package refuses it)."""
+    from contact import GeometryError, LinerGeometry
+
+    from .model.implant import ImplantError
+
+    try:
+        return LinerGeometry(head_diameter_mm=implant.head_diameter_mm,
+                             radial_clearance_mm=implant.radial_clearance_mm, thickness_mm=implant.liner_thickness_mm,
+                             cup_outer_diameter_mm=implant.cup_outer_diameter_mm)
+    except GeometryError as exc:
+        raise ImplantError(f"Implant liner: {exc}") from None
+
+
+def implant_liner_law(implant):
+    """The liner's spring law: :class:`contact.LinearLaw` of the implant's liner material."""
+    from contact import LinearLaw
+
+    from .model.implant import LINER_MATERIALS
+
+    e, nu = LINER_MATERIALS[implant.liner_material]
+    return LinearLaw(E=e, nu=nu)
 
 
 def pelvis_from_femur(model, qpos: np.ndarray, side: str) -> np.ndarray:

@@ -17,9 +17,7 @@ and arm coordinates, driven by ideal torque actuators in static optimisation (:a
 
 from __future__ import annotations
 
-import contextlib
 import functools
-import warnings
 from dataclasses import dataclass
 from types import MappingProxyType
 
@@ -28,12 +26,14 @@ import numpy as np
 
 from ..errors import UnknownCoordinateError, UnknownNameError
 from .frames import BERGMANN_P1_IN_FEMUR_R, BERGMANN_P2_IN_FEMUR_R, cup_axis_in_pelvis, landmark_in_femur
+from .implant import Implant as ImplantConfig
+from .implant import apply_implant
+from .myoleg import load_myoleg_spec, quiet_empty_prefix_warning
 
 __all__ = ["load_myoleg_spec", "build_model", "model_from_xml", "default_model", "MskModel", "ImplantConfig",
            "KneeCoupling", "AnalysisIndex", "knee_coupling", "analysis_index", "subtree_mask", "ROOT_DOF_NAMES",
            "SIDES", "ROOT_BODY", "PELVIS_BODY", "LAI2017_GLMAX_SLACK_SHIFT"]
 
-MYOLEG_NAME = "myolegs"
 ROOT_JOINT = "root"
 ROOT_BODY = "Full Body"
 PELVIS_BODY = "pelvis"
@@ -50,59 +50,6 @@ KNEE_TRANSLATIONS = ("knee_angle_translation2", "knee_angle_translation1")
 _AXES = ("x", "y", "z")
 
 
-_EMPTY_PREFIX = "Attaching a spec with an empty prefix"
-
-
-@contextlib.contextmanager
-def quiet_empty_prefix_warning():
-    """Silence MyoLeg's one known, harmless warning, in both of the forms MuJoCo emits it.
-
-    myo-sim attaches its torso scaffold with an empty prefix and MuJoCo warns that the spec may not save; we never
-    save the spec to XML. MuJoCo raises it as a Python ``UserWarning`` and also through its C warning handler,
-    which by default prints to stderr and appends to ``MUJOCO_LOG.TXT`` in the user's working folder. Any other
-    C-level warning is passed on as a Python ``RuntimeWarning``.
-    """
-    previous = mujoco.get_mju_user_warning()
-
-    def handler(message: str) -> None:
-        if _EMPTY_PREFIX not in message:
-            warnings.warn(f"MuJoCo: {message}", RuntimeWarning, stacklevel=2)
-
-    mujoco.set_mju_user_warning(handler)
-    try:
-        with warnings.catch_warnings():
-            warnings.filterwarnings("ignore", message=_EMPTY_PREFIX)
-            yield
-    finally:
-        mujoco.set_mju_user_warning(previous)
-
-
-def load_myoleg_spec() -> mujoco.MjSpec:
-    """MyoLeg's editable spec from the myo-sim package (80 muscles, both legs, rigid torso; ~75 kg)."""
-    import myo_sim
-
-    with quiet_empty_prefix_warning():
-        return myo_sim.load_spec(MYOLEG_NAME)
-
-
-@dataclass(frozen=True)
-class ImplantConfig:
-    """Implant pieces added to the model as sites (they change no dynamics).
-
-    head_radius: [m] femoral head radius (28 mm head -> 0.014).
-    cup_inclination_deg, cup_anteversion_deg: radiographic cup angles (Murray 1993) in the pelvis frame.
-    """
-
-    head_radius: float = 0.014
-    cup_inclination_deg: float = 40.0
-    cup_anteversion_deg: float = 15.0
-
-    def __post_init__(self) -> None:
-        if not (np.isfinite(self.head_radius) and 0.005 < self.head_radius < 0.04):
-            raise ValueError(f"head_radius {self.head_radius!r} m is outside (0.005, 0.04) m")
-        for name, lo in (("cup_inclination_deg", 0.0), ("cup_anteversion_deg", -90.0)):
-            if not (np.isfinite(getattr(self, name)) and lo <= getattr(self, name) <= 90.0):
-                raise ValueError(f"{name} {getattr(self, name)!r} is outside [{lo:g}, 90] degrees")
 
 
 def _add_implant_sites(spec: mujoco.MjSpec, implant: ImplantConfig) -> None:
@@ -223,6 +170,8 @@ def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool
         from .scaling import scale_spec
 
         scale_spec(spec, scale)
+    # after scaling: the implant's millimetres are the scaled subject's (msk.model.implant)
+    apply_implant(spec, implant, length_ratio=1.0 if scale is None else scale.length_ratio)
     _add_implant_sites(spec, implant)
     return spec
 
