@@ -296,6 +296,12 @@ def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
     plot_hip_force(out / "hip_contact.png", cycle, 100.0 * hip.force_bergmann / result.body_weight,
                    frame_label="Bergmann/OrthoLoad", title=f"Hip contact force, {motion.name}, {opts.side}")
 
+    if opts.hip == "tha" and opts.model is None:  # head-neck taper of the implant (msk.taper)
+        from .taper import TaperAssembly, taper_loads, taper_summary
+
+        implant = model.implant
+        summary.update(taper_summary(taper_loads(result.hip.force_femur, implant), time,
+                                     TaperAssembly(head_diameter_mm=implant.head_diameter_mm)))
     t_files += clock() - t0
     stage = None
     if opts.contact:

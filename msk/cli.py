@@ -134,6 +134,24 @@ def build_parser() -> argparse.ArgumentParser:
     _add_implant_args(ln)
     _add_output_args(ln, "out-liner")
 
+    cmp = sub.add_parser("compare", add_help=False, help="sweep implant configurations over motions (Dask); "
+                         "msk compare --help lists its options")
+    cmp.add_argument("compare_args", nargs=argparse.REMAINDER)
+    ex = sub.add_parser("model", help="model tools: msk model export [implant options] -o models/NAME.xml")
+    ex.add_argument("action", choices=("export",))
+    ex.add_argument("-o", "--output", type=Path, required=True, help="MJCF file to write")
+    ex.add_argument("--no-upper-body", dest="upper_body", action="store_false", help="the legs-only model")
+    ex.add_argument("--mass", type=_positive(float), default=None, help="subject mass [kg]")
+    ex.add_argument("--height", type=_positive(float), default=None, help="subject height [m] (with --mass)")
+    ex.add_argument("--neck-length-mm", type=float, default=0.0, help="neck length change along the neck axis")
+    ex.add_argument("--head-size", choices=("S", "M", "L"), default="M", help="head size (taper depth -4/0/+4 mm)")
+    ex.add_argument("--head-diameter-mm", type=_positive(float), default=28.0)
+    ex.add_argument("--cup-inclination-deg", type=float, default=40.0)
+    ex.add_argument("--cup-anteversion-deg", type=float, default=15.0)
+    ex.add_argument("--cup-lateral-mm", type=float, default=0.0)
+    ex.add_argument("--cup-superior-mm", type=float, default=0.0)
+    ex.add_argument("--cup-anterior-mm", type=float, default=0.0)
+
     io = sub.add_parser("import-osim", help="convert an OpenSim model (.osim) to MJCF for --model",
                         description="Convert an OpenSim 4 model to an MJCF that msk simulate --model accepts: bodies, "
                         "joints (spline couplings fitted), muscles with their paths and wraps, markers. Writes a "
@@ -204,6 +222,9 @@ def _left_behind(opts) -> str:
 def main(argv: list[str] | None = None) -> int:
     import warnings
 
+    raw = sys.argv[1:] if argv is None else list(argv)
+    if raw[:1] == ["compare"]:  # its own parser (msk.sweep.main_compare), options and --help included
+        return _compare(raw[1:])
     parser = build_parser()
     args = parser.parse_args(argv)
 
@@ -221,8 +242,46 @@ def main(argv: list[str] | None = None) -> int:
         warnings.formatwarning = previous
 
 
+def _compare(argv: list[str]) -> int:
+    from contact.errors import ContactError
+
+    from .errors import MskError
+    from .sweep import main_compare
+
+    try:
+        return main_compare(argv, stream=sys.stdout)
+    except (MskError, ContactError) as exc:
+        print(f"msk compare: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("msk compare: interrupted; finished configurations keep their folders", file=sys.stderr)
+        return 130
+
+
+def _export(args: argparse.Namespace) -> int:
+    from .model import SubjectScale
+    from .model.export import export_model
+    from .model.implant import Implant
+
+    implant = Implant(head_radius=args.head_diameter_mm * 5e-4, head_size=args.head_size,
+                      neck_length_mm=args.neck_length_mm, cup_inclination_deg=args.cup_inclination_deg,
+                      cup_anteversion_deg=args.cup_anteversion_deg, cup_lateral_mm=args.cup_lateral_mm,
+                      cup_superior_mm=args.cup_superior_mm, cup_anterior_mm=args.cup_anterior_mm)
+    scale = None if args.mass is None else SubjectScale(mass_kg=args.mass, height_m=args.height)
+    path = export_model(args.output, implant=implant, scale=scale, upper_body=args.upper_body)
+    print(f"wrote {path} (open it with: python -m mujoco.viewer --mjcf {path})")
+    return 0
+
+
 def _run(args: argparse.Namespace) -> int:
     from .errors import MskError
+
+    if args.command == "model":
+        try:
+            return _export(args)
+        except MskError as exc:
+            print(f"msk model: error: {exc}", file=sys.stderr)
+            return 2
 
     try:
         opts = options_from_args(args)

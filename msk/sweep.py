@@ -243,7 +243,8 @@ def stance_peaks(time: np.ndarray, hip_force_bw: np.ndarray, vertical_grf: np.nd
     """(first, second) hip-force peak of the stance: max |F| in the first and second half of the longest run of
     frames with the studied foot's vertical ground reaction above 20 N. NaN when there is no stance.
 
-    vertical_grf: [N] (n,) on the studied foot. hip_force_bw: (n,) |F| in %BW. time: [s] (n,).
+    vertical_grf: [N] (n,) on the studied foot. hip_force_bw: (n,) |F| in multiples of body weight. time: [s] (n,).
+    Used where :mod:`msk.peaks` finds no complete stance (a motion standing on the foot throughout).
     """
     on = np.asarray(vertical_grf) > 20.0
     if not on.any():
@@ -321,10 +322,13 @@ def _run_case(case: CaseSpec, side: str, params: dict, t0: float) -> CaseResult:
     cycle = result.cycle_percent if result.cycle_percent is not None else cycle_percent(time)
     vertical = sum((g.force[:, 2] for g in motion.ground_reactions if g.body.endswith(f"_{side}")),
                    np.zeros(time.size))
-    first, second = stance_peaks(time, hip.magnitude_bw, vertical)
     geom = implant.geometry(length_ratio=1.0 if model.scale is None else model.scale.length_ratio)
     taper = taper_loads(hip.force_femur, implant)
     summary = msk_summary(result)
+    if summary["hip_first_peak_bw"] is not None:  # the first complete stance (msk.peaks), as msk simulate reports
+        first, second = summary["hip_first_peak_bw"], summary["hip_second_peak_bw"]
+    else:
+        first, second = stance_peaks(time, hip.magnitude / result.body_weight, vertical)
     summary.update(taper_summary(taper, time, TaperAssembly(head_diameter_mm=implant.head_diameter_mm)))
     summary["implant"] = {**params, **geom.as_dict_mm()}
     tables = {"hip_contact": hip_table(result), "taper": taper.table()}
@@ -345,7 +349,7 @@ def _run_case(case: CaseSpec, side: str, params: dict, t0: float) -> CaseResult:
         tables["liner_contact"] = series.table()
         metrics.update({k: ls[k] for k in ("liner_peak_pressure_mpa", "liner_contact_area_mm2_at_peak",
                                            "liner_edge_loading_frames")})
-    return CaseResult(case.label, motion.name, params, time, cycle, hip.magnitude_bw, metrics, summary, tables,
+    return CaseResult(case.label, motion.name, params, time, cycle, hip.magnitude_pct_bw, metrics, summary, tables,
                       seconds=time_module.perf_counter() - t0)
 
 
@@ -688,12 +692,24 @@ def main_compare(argv: Sequence[str] | None = None, *, stream: TextIO = sys.stdo
     """
     import argparse
 
-    p = argparse.ArgumentParser(prog="msk compare", description="Compare implant configurations.")
-    p.add_argument("--motion", nargs="+", default=["gait"], help="built-in motion(s)")
+    def listed(kind):
+        def parse(text: str):
+            try:
+                return [kind(v) for v in text.split(",") if v.strip()]
+            except ValueError:
+                raise argparse.ArgumentTypeError(f"expected comma-separated {kind.__name__} values, "
+                                                 f"got {text!r}") from None
+        return parse
+
+    p = argparse.ArgumentParser(prog="msk compare", description="Compare implant configurations over one or more "
+                                "motions (a Dask task per configuration and motion; a local cluster by default).")
+    p.add_argument("motions", nargs="*", metavar="MOTION", help="built-in motion(s) (default: gait)")
+    p.add_argument("--motion", nargs="+", default=None, help="built-in motion(s), as the positional MOTION")
     p.add_argument("--grid", help="grid file (.csv or .toml) of configurations")
     for name, (_, convert) in PARAMETERS.items():
         p.add_argument("--" + name.replace("_", "-"), nargs="+", dest=name, metavar="V",
-                       type=float if convert is not str else str)
+                       type=listed(float if convert is not str else str),
+                       help="values: comma- or space-separated")
     p.add_argument("--out", required=True)
     p.add_argument("--scheduler", default=None, help="'serial', a scheduler address, or none (local cluster)")
     p.add_argument("--workers", type=int, default=None)
@@ -703,11 +719,12 @@ def main_compare(argv: Sequence[str] | None = None, *, stream: TextIO = sys.stdo
     p.add_argument("--overwrite", action="store_true")
     p.add_argument("--quiet", action="store_true")
     args = p.parse_args(argv)
-    lists = {n: getattr(args, n) for n in PARAMETERS if getattr(args, n) is not None}
+    motions = list(args.motions) + list(args.motion or []) or ["gait"]
+    lists = {n: [v for chunk in getattr(args, n) for v in chunk] for n in PARAMETERS if getattr(args, n) is not None}
     if args.grid and lists:
         p.error("give either --grid or parameter lists, not both")
     configs = args.grid if args.grid else (grid(**lists) if lists else [{}])
-    c = compare(args.motion, configs, args.out, scheduler=args.scheduler, side=args.side, n_frames=args.frames,
+    c = compare(motions, configs, args.out, scheduler=args.scheduler, side=args.side, n_frames=args.frames,
                 liner=not args.no_liner, n_workers=args.workers, overwrite=args.overwrite, progress=not args.quiet,
                 stream=stream)
     return 1 if c.failed else 0

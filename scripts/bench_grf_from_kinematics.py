@@ -177,8 +177,8 @@ def compare(model, motion, *, hip: bool = True, stream=sys.stdout) -> dict:
                            motion.pelvis_rotation, contact.ground_reactions, motion.name, motion.source)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            hip_m = simulate(motion, model=model).hip.magnitude_bw
-            hip_p = simulate(predicted, model=model).hip.magnitude_bw
+            hip_m = simulate(motion, model=model).hip.magnitude_pct_bw
+            hip_p = simulate(predicted, model=model).hip.magnitude_pct_bw
         inner = (motion.time >= motion.time[0] + END_TRIM_S) & (motion.time <= motion.time[-1] - END_TRIM_S)
         for label, sel in (("", slice(None)), ("_trimmed", inner)):
             peak_m, peak_p = float(np.nanmax(hip_m[sel])), float(np.nanmax(hip_p[sel]))

@@ -106,3 +106,20 @@ def test_spawn_without_a_display_is_refused_before_the_run(tmp_path, capsys, mon
     err = capsys.readouterr().err
     assert "display" in err.lower() and "Traceback" not in err
     assert not out.exists()
+
+
+def test_compare_refuses_bad_sweeps_before_any_work(tmp_path, capsys):
+    """msk compare: a cup angle outside 0-90 deg, a neck length beyond the stem's reach and a grid file with a
+    typo in a column name are refused in one line, and no output folder appears."""
+    out = tmp_path / "cmp"
+    for extra, message in ((["--cup-inclination-deg=35,95"], "cup_inclination_deg"),
+                           (["--neck-length-mm=-4,0,14"], "neck_length_mm")):
+        assert main(["compare", "gait", "--out", str(out), "--scheduler", "serial", *extra]) == 2
+        err = capsys.readouterr().err.strip()
+        assert err.startswith("msk compare: error:") and message in err and "\n" not in err, err
+    grid = tmp_path / "grid.csv"
+    grid.write_text("neck_lenght_mm,head_size\n0,M\n4,L\n")
+    assert main(["compare", "gait", "--out", str(out), "--scheduler", "serial", "--grid", str(grid)]) == 2
+    err = capsys.readouterr().err
+    assert "neck_lenght_mm" in err and "neck_length_mm" in err
+    assert not out.exists()

@@ -161,7 +161,7 @@ def test_hip_force_rises_as_offset_falls_at_constant_leg_length(upright_stance):
     for delta in (-6.0, -3.0, 0.0, 3.0):
         model = build_model(implant=implant_with_offset_change(delta))
         r = msk.simulate(upright_stance, model=model)
-        hip.append(r.hip.magnitude_bw[3])
+        hip.append(r.hip.magnitude_pct_bw[3])
         glmed.append(sum(r.muscle_solution.forces[3, model.muscle_id(f"glmed{k}_r")] for k in (1, 2, 3)))
     assert np.all(np.diff(hip) < 0), hip
     assert np.all(np.diff(glmed) < 0), glmed
