@@ -6,6 +6,7 @@ from .dynamics.kinematics import States, states_from_motion
 from .errors import (
     InfeasibleFrameError,
     MotionFormatError,
+    MotionParameterError,
     MskError,
     OutputExistsError,
     UnknownCoordinateError,
@@ -23,6 +24,7 @@ __all__ = [
     "UnknownCoordinateError",
     "InfeasibleFrameError",
     "OutputExistsError",
+    "MotionParameterError",
     "Motion",
     "GroundReaction",
     "WORLD_FROM_OPENSIM",

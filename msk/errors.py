@@ -9,6 +9,7 @@ __all__ = [
     "UnknownCoordinateError",
     "InfeasibleFrameError",
     "OutputExistsError",
+    "MotionParameterError",
 ]
 
 
@@ -67,3 +68,8 @@ class InfeasibleFrameError(MskError):
 
 class OutputExistsError(MskError):
     """The output folder already holds results and --overwrite was not given."""
+
+
+class MotionParameterError(MskError, ValueError):
+    """A parameter of a built-in motion (seat height, side, frame count) is outside what the model can do; the
+    message names the parameter and the allowed range or values."""

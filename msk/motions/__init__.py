@@ -2,8 +2,8 @@
 
 * ``"gait"`` / ``"gait-fast"``: level walking at ~1.0 / ~1.5 m/s, one stride from heel strike of the studied
   leg to its next heel strike (:mod:`msk.motions.gait`).
-* ``"sit-to-stand"``: seat-off from a 50 cm chair to upright; ``"stand-to-sit"``: upright to seat contact
-  (:mod:`msk.motions.sit_to_stand`); both feet loaded, the seat carries nothing in these phases.
+* ``"sit-to-stand"``: from sitting on a seat (default 0.45 m) through seat-off to upright; ``"stand-to-sit"``: its
+  time reverse (:mod:`msk.motions.sit_to_stand`); the seat carries the load the feet do not until seat-off.
 * ``"one-leg-stance"``: static stance on the ``side`` foot (:mod:`msk.motions.stance`).
 
 Ground reactions come from the model's whole-body dynamics (:mod:`msk.motions.grf`), so the residual wrench of
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..errors import UnknownNameError
+from ..errors import MotionParameterError, UnknownNameError
 from ..motion import Motion
 
 __all__ = ["BUILTIN_MOTIONS", "builtin_motion"]
@@ -22,20 +22,27 @@ __all__ = ["BUILTIN_MOTIONS", "builtin_motion"]
 BUILTIN_MOTIONS = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
 
 
-def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=None) -> Motion:
+def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=None,
+                   seat_height_m: float | None = None) -> Motion:
     """The built-in motion ``name`` (one of :data:`BUILTIN_MOTIONS`) for ``model`` (default: generic MyoLeg).
 
     side: studied leg (``"r"`` or ``"l"``): the gait cycle starts at its heel strike; the one-legged stance
-    stands on it. n_frames: frames per cycle / movement (>= 8).
+    stands on it. n_frames: frames per cycle / movement (>= 8). seat_height_m: [m] seat of the sit-to-stand /
+    stand-to-sit (default :data:`~msk.motions.sit_to_stand.DEFAULT_SEAT_HEIGHT_M`; the range the model can sit at
+    is :func:`~msk.motions.sit_to_stand.seat_height_range`). Bad values raise
+    :class:`~msk.errors.MotionParameterError` (unknown names :class:`~msk.errors.UnknownNameError`).
     """
-    from .grf import with_ground_reactions
+    from .grf import with_ground_reactions, with_seat_and_feet
 
     if name not in BUILTIN_MOTIONS:
         raise UnknownNameError("built-in motion", name, BUILTIN_MOTIONS)
     if side not in ("r", "l"):
-        raise ValueError(f"side must be 'r' or 'l', got {side!r}")
-    if int(n_frames) != n_frames or n_frames < 8:
-        raise ValueError(f"n_frames must be an integer >= 8, got {n_frames!r}")
+        raise MotionParameterError(f"side must be 'r' (right) or 'l' (left), got {side!r}")
+    if isinstance(n_frames, bool) or not isinstance(n_frames, int | float | np.integer) or int(n_frames) != n_frames \
+            or n_frames < 8:
+        raise MotionParameterError(f"n_frames must be an integer >= 8, got {n_frames!r}")
+    if seat_height_m is not None and name not in ("sit-to-stand", "stand-to-sit"):
+        raise MotionParameterError(f"seat_height_m applies to sit-to-stand and stand-to-sit, not {name!r}")
     n_frames = int(n_frames)
     if model is None:
         from ..model import default_model
@@ -48,10 +55,14 @@ def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=Non
         motion, loading, _sol = gait_motion_kinematics(model, gait_pattern(name == "gait-fast"), side, n_frames)
         return with_ground_reactions(model, motion, loading.sides, loading.weights, loading.progress)
     if name in ("sit-to-stand", "stand-to-sit"):
-        from .sit_to_stand import sit_to_stand_kinematics
+        from .sit_to_stand import DEFAULT_SEAT_HEIGHT_M, seat_and_feet_share, seat_points, sit_to_stand_kinematics
 
-        motion = sit_to_stand_kinematics(model, n_frames, reverse=name == "stand-to-sit")
-        return with_ground_reactions(model, motion, ("r", "l"), np.full((n_frames, 2), 0.5))
+        seat = DEFAULT_SEAT_HEIGHT_M if seat_height_m is None else seat_height_m
+        reverse = name == "stand-to-sit"
+        motion = sit_to_stand_kinematics(model, n_frames, reverse=reverse, seat_height_m=seat)
+        share = seat_and_feet_share(np.linspace(0.0, 1.0, n_frames))
+        return with_seat_and_feet(model, motion, share[::-1] if reverse else share, "pelvis",
+                                  seat_points(model, motion, seat))
     from .stance import one_leg_stance_kinematics
 
     motion = one_leg_stance_kinematics(model, side, n_frames)

@@ -29,6 +29,16 @@ as force plates show (~0.15-0.2 BW each at 1-1.3 m/s), where splitting the total
 (parallel forces) would leave both feet with the small net shear of the whole body. Sideways the split stays
 parallel: with the feet side by side a pivot would squeeze the legs together (standing with the feet under the
 hips would then need ~0.35 N m/kg of abductor moment in both hips, where quiet standing needs almost none).
+
+Feet and a seat
+---------------
+Sitting, the seat is one more contact, above the floor: :func:`split_parallel` shares the force in parallel by
+given weights (``F_i = w_i F``), each contact's centre of pressure is its reference point ``c_i`` (on the sole, or
+on the seat under the ischial tuberosities, at any height) moved by one common horizontal shift ``s``, and ``s`` is
+the unique shift for which the moments balance: ``sum_i (c_i + s) x w_i F = M - T`` with a vertical remainder
+``T`` shared by the weights as free torques (optionally each point moves by its own multiple ``m_i s``, rescaled
+so that the balance holds). With the feet side by side this equals the sagittal-pivot split
+above (the pivot term vanishes), so a motion switches from seat to feet without a jump.
 """
 
 from __future__ import annotations
@@ -39,8 +49,8 @@ import numpy as np
 from ..dynamics.kinematics import states_from_motion
 from ..motion import GroundReaction, Motion
 
-__all__ = ["required_wrench", "split_wrench", "with_ground_reactions", "sole_contacts", "sole_points",
-           "dynamic_cop"]
+__all__ = ["required_wrench", "split_wrench", "split_parallel", "with_ground_reactions", "with_seat_and_feet",
+           "sole_contacts", "sole_points", "dynamic_cop"]
 
 
 def required_wrench(model, motion: Motion) -> tuple[np.ndarray, np.ndarray]:
@@ -124,6 +134,31 @@ def split_wrench(force: np.ndarray, moment: np.ndarray, bodies: tuple[str, ...],
     return tuple(out)
 
 
+def split_parallel(force: np.ndarray, moment: np.ndarray, bodies: tuple[str, ...], weights: np.ndarray,
+                   contacts: np.ndarray, mobility: np.ndarray | None = None) -> tuple[GroundReaction, ...]:
+    """Reactions on ``bodies``: forces ``w_i F``, points ``c_i + m_i s`` (one horizontal shift), vertical free torques.
+
+    force, moment: (n, 3) required wrench (moment about the world origin). weights: (n, k), rows sum to 1.
+    contacts: [m] (n, k, 3) reference points of the contacts (any height: floor, seat). Needs ``F_z > 0``.
+    mobility: (n, k) >= 0, how far each centre of pressure moves with the shift (default 1: a common shift);
+    the shift is scaled so the moments still balance (``sum_i w_i m_i > 0`` required).
+    """
+    w = np.asarray(weights, dtype=np.float64)
+    mob = np.ones_like(w) if mobility is None else np.asarray(mobility, dtype=np.float64)
+    forces = w[:, :, None] * force[:, None]
+    rem = moment - np.einsum("nk,nki->ni", w, np.cross(contacts, force[:, None]))
+    fz = force[:, 2]
+    shift = np.stack([-rem[:, 1] / fz, rem[:, 0] / fz, np.zeros_like(fz)], axis=1)
+    free_z = rem[:, 2] - np.cross(shift, force)[:, 2]
+    points = contacts + (mob / np.einsum("nk,nk->n", w, mob)[:, None])[:, :, None] * shift[:, None]
+    out = []
+    for i, body in enumerate(bodies):
+        torque = np.zeros_like(force)
+        torque[:, 2] = w[:, i] * free_z
+        out.append(GroundReaction(body, forces[:, i], points[:, i], torque))
+    return tuple(out)
+
+
 def _calcn_poses(model, motion: Motion, sides: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
     """World position (n, k, 3) [m] and rotation (n, k, 3, 3) of each foot's calcn body, frame by frame."""
     m = model.model
@@ -176,5 +211,25 @@ def with_ground_reactions(model, motion: Motion, sides: tuple[str, ...], weights
     contacts = sole_points(model, motion, sides, fraction)
     grfs = split_wrench(force, moment, tuple(f"calcn_{s}" for s in sides), np.asarray(weights, float), contacts,
                         pivot_height=com[:, 2], forward=motion.pelvis_rotation[:, :, 0])
+    return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
+                  motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)
+
+
+def with_seat_and_feet(model, motion: Motion, feet_share: np.ndarray, seat_body: str, seat_points: np.ndarray,
+                       fraction=0.5) -> Motion:
+    """``motion`` with reactions on both feet and on a seat, balancing its dynamics (:func:`split_parallel`).
+
+    feet_share: (n,) fraction of the load on the two feet together (halved between them); the seat
+    (``seat_body``, e.g. ``"pelvis"``) takes the rest, at reference points ``seat_points`` [m] (n, 3) (world).
+    While the seat is loaded its centre of pressure takes most of the shift (the feet's moves by ``share**4`` of
+    it: the thighs' contact is long, the feet's base short); both move alike once the feet carry everything.
+    fraction: each foot's reference point along its sole, heel (0) to toe (1).
+    """
+    share = np.asarray(feet_share, dtype=np.float64)
+    force, moment, _com = _dynamics(model, motion)
+    contacts = np.concatenate([sole_points(model, motion, ("r", "l"), fraction), seat_points[:, None]], axis=1)
+    weights = np.stack([0.5 * share, 0.5 * share, 1.0 - share], axis=1)
+    mobility = np.stack([share**4, share**4, np.ones_like(share)], axis=1)
+    grfs = split_parallel(force, moment, ("calcn_r", "calcn_l", seat_body), weights, contacts, mobility)
     return Motion(motion.time, motion.coordinate_names, motion.coordinates, motion.pelvis_position,
                   motion.pelvis_rotation, grfs, motion.name, motion.source, motion.cycle_percent)

@@ -1,29 +1,49 @@
-"""Sit-to-stand (seat-off -> upright) and stand-to-sit (upright -> seat contact) from a 50 cm chair.
+"""Sit-to-stand (sitting -> seat-off -> upright) and stand-to-sit (its time reverse), from a seat of given height.
 
-Both feet stay flat and still where they are in quiet standing, and the pelvis stays in the mid-sagittal plane
-(no list or rotation), so the motion is symmetric and both feet can be planted at once. MyoLeg's torso is rigid
-to the pelvis: the forward trunk lean *is* the pelvis' anterior tilt.
+Phases (Schenkman et al. 1990, Phys Ther 70:638): flexion momentum (the trunk leans forward while the thighs rest
+on the seat), momentum transfer at seat-off, extension (knees and hips extend) and stabilisation (upright, at
+rest). The whole rise takes :data:`DURATION` (1.5-2.5 s for healthy adults at a natural pace: Schenkman 1990,
+Riley et al. 1991 J Biomech 24:1), with seat-off at :data:`SEAT_OFF` of it (~35-45 % in those studies). It
+starts and ends at rest.
 
-Prescribed (monotone profiles :func:`~msk.motions.curves.rise_profile`, the incomplete beta function
-I_u(2.5, 4): zero speed and acceleration at both ends like a minimum-jerk quintic, but peak speed at 1/3 of the
-rise, since the body is accelerated hardest just after seat-off):
+Posture
+-------
+* Feet flat and still, where they are in quiet standing; the motion is symmetric and stays in the mid-sagittal
+  plane (no pelvis list or rotation).
+* Sitting: the hip centres :data:`HIP_ABOVE_SEAT` above the seat (ischial tuberosities and compressed soft
+  tissue below them), the ankles dorsiflexed :data:`SEATED_ANKLE_DEG` (feet a little behind the knees), the
+  trunk upright (pelvis at its standing tilt). The seated knee angle follows from the seat height (for the
+  generic model and the default 0.45 m seat ~90-100 deg, as reported: Schenkman 1990, Riley 1991); a seat the
+  legs cannot reach (:func:`seat_height_range`) is refused with :class:`~msk.errors.MotionParameterError`.
+* Until seat-off the knees and ankles keep their seated angles, so the thighs stay on the seat while the trunk
+  leans; after it (profiles :func:`~msk.motions.curves.rise_profile`, C2 at seat-off) the knees extend to 0,
+  the ankles dorsiflex :data:`ANKLE_BUMP_DEG` more (the shank keeps rotating forward just after seat-off) and
+  then return to 0.
+* The whole-body centre of mass moves forward from its seated place to its standing place along one monotone
+  profile (peak speed at :data:`COM_PEAK` of the movement, just before seat-off, so the body decelerates across
+  seat-off, the momentum transfer).
+* Trunk lean: with a lumbar joint (``lumbar_extension`` in ``model.coordinate_names``) the lean is shared equally
+  by the pelvis' anterior tilt and lumbar flexion (``lumbar_extension`` = pelvis tilt relative to standing:
+  :data:`LUMBAR_SHARE`; measured rises lean through both together, the lumbar joint a little more); without one
+  (MyoLeg's torso is welded to its pelvis) the pelvis tilts alone, and the hips flex further for the same lean.
+  Either way trunk flexion at seat-off comes out ~40-50 deg from vertical and hip flexion ~95-110 deg there, the
+  ranges reported (Schenkman 1990; Riley 1991).
+* Arms (when the model has them): folded across the chest and held still: shoulder flexion 20 deg, internal
+  rotation 60 deg, elbow flexion 95 deg (:data:`FOLDED_ARMS_DEG`).
 
-* knee 90 deg -> 0 over the whole rise; ankle dorsiflexion 25 deg -> 0, leading (done at 80 %); seat-off
-  values as reported for healthy adults (knee ~90-100 deg, shank ~15-25 deg forward: Schenkman et al. 1990,
-  Riley et al. 1991);
-* the whole-body centre of mass moves (fore-aft) along the same profile from above the ankle joint (15 % of the sole
-  length from the heel) to where it is in quiet standing: a seat that carries nothing requires the CoM over
-  the feet at seat-off, and a rise that starts from rest (zero acceleration) puts the centre of pressure under
-  the CoM there.
+Solved at every frame (Newton, finite differences, warm-started from standing): pelvis height, fore-aft position
+and tilt, and hip flexion / adduction / rotation and subtalar angle of each leg, so that the right foot keeps its
+standing pose exactly (6 constraints; the left foot follows by symmetry) and the centre of mass is on its path.
 
-Solved at every frame (Newton, finite differences, warm-started): pelvis height, fore-aft position and tilt, and
-hip flexion / adduction / rotation and subtalar angle of each leg, so that the right foot keeps its standing pose
-exactly (6 constraints; the left foot follows by symmetry) and the CoM is on its path (1 constraint). For MyoLeg
-hip flexion at seat-off comes out ~109 deg with a trunk (pelvis) lean of ~43 deg (40-50 deg reported) and the
-hip centre ~0.59 m above the floor (0.50 m seat plus the ischial tuberosities ~0.08 m below the hip centres).
-Resulting loads (generic MyoLeg, 201 frames): vertical ground force peaks ~1.18 BW just after seat-off, knee
-extensor moment ~1.1 N m/kg at seat-off, hip extensor moment ~0.9 N m/kg at ~30 % of the rise, centre of
-pressure between the ankle and the heel throughout. The rise takes :data:`RISE_DURATION`.
+Loads (:func:`seat_and_feet_share`)
+-----------------------------------
+The ground reactions come from the whole-body dynamics (:func:`msk.motions.grf.with_seat_and_feet`), shared
+between the feet and a seat reaction on the pelvis, under the ischial tuberosities (the thighs' part of the seat
+contact is lumped there). Sitting, the feet carry :data:`SEATED_FEET_SHARE` of the load (the shanks and feet,
+~11 % BW, plus about half the thighs, ~7 % BW, for de Leva 1996, J Biomech 29:1223); the share rises smoothly
+(C2) to 1 at seat-off as the trunk leans over the feet, and stays 1 after it.
+Reported joint moments for comparison: hip extensor peak ~0.8-1.2 N m/kg and knee extensor ~0.8-1.1 N m/kg near
+seat-off (Yoshioka et al. 2007, BioMed Eng OnLine 6:26; Roebroeck et al. 1994, Clin Biomech 9:235).
 """
 
 from __future__ import annotations
@@ -31,19 +51,33 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ..errors import MotionParameterError
 from ..motion import WORLD_FROM_OPENSIM, Motion
-from .curves import rise_profile
+from .curves import rise_profile, smoothstep
 from .fk import euler_pelvis, full_coordinates, poses_in_pelvis
 from .foot import sole_of
 from .planted import NEUTRAL_FOOT, WorldFK
 
-__all__ = ["sit_to_stand_kinematics", "feet_in_stance", "RISE_DURATION", "SEAT_OFF_KNEE_DEG",
-           "SEAT_OFF_ANKLE_DEG", "BALANCE_POINT"]
+__all__ = ["sit_to_stand_kinematics", "feet_in_stance", "seat_height_range", "seat_and_feet_share",
+           "seat_points", "DURATION", "SEAT_OFF", "DEFAULT_SEAT_HEIGHT_M", "HIP_ABOVE_SEAT", "SEATED_ANKLE_DEG",
+           "SEATED_KNEE_RANGE_DEG", "SEATED_FEET_SHARE", "LUMBAR_SHARE", "FOLDED_ARMS_DEG", "arm_posture"]
 
-RISE_DURATION = 1.2  # [s] seat-off to upright (healthy adults 1.0-1.5 s)
-SEAT_OFF_KNEE_DEG = 90.0
-SEAT_OFF_ANKLE_DEG = 25.0
-BALANCE_POINT = 0.15  # CoM above this fraction of the sole length from the heel at seat-off (above the ankle)
+DURATION = 2.0  # [s] sitting at rest -> upright at rest
+SEAT_OFF = 0.4  # seat-off, fraction of the movement
+TRUNK_LEAN_DEG = 50.0  # [deg] peak forward lean of the trunk from vertical
+LEAN_PEAK = 0.5  # peak lean, fraction of the movement (after seat-off)
+LEAN_END = 0.9  # trunk upright again
+COM_SETTLE = 0.6  # the centre of mass reaches its standing place (at rest) this long after seat-off (fraction)
+KNEE_PROFILE = (3.0, 4.0)  # knee extension after seat-off: I_v(a, b), peak speed at 40 % of the extension
+DEFAULT_SEAT_HEIGHT_M = 0.45  # [m] a standard chair for the generic (~1.70-1.75 m) subject
+HIP_ABOVE_SEAT = 0.09  # [m] hip centre above the seat surface when sitting
+SEATED_ANKLE_DEG = 18.0
+ANKLE_BUMP_DEG = 5.0
+SEATED_KNEE_RANGE_DEG = (60.0, 125.0)  # seated knee flexion the model may sit with
+SEATED_FEET_SHARE = 0.25
+LOADING_START = 0.6  # the feet start taking the seat's load at this fraction of the time to seat-off
+LUMBAR_SHARE = 0.5  # fraction of the trunk lean taken by the lumbar joint when the model has one
+FOLDED_ARMS_DEG = {"arm_flex": 20.0, "arm_add": 0.0, "arm_rot": 60.0, "elbow_flex": 95.0, "pro_sup": 0.0}
 _SOLVED = ("hip_flexion", "hip_adduction", "hip_rotation", "subtalar_angle")
 
 
@@ -63,6 +97,16 @@ def feet_in_stance(model) -> dict[str, np.ndarray]:
     return out
 
 
+def arm_posture(model) -> dict[str, float]:
+    """[rad] the folded-arm coordinates present in ``model`` (empty for an armless model)."""
+    out = {}
+    for s in ("r", "l"):
+        for c, deg in FOLDED_ARMS_DEG.items():
+            if f"{c}_{s}" in model.coordinate_names:
+                out[f"{c}_{s}"] = np.radians(deg)
+    return out
+
+
 def _pelvis_rotation(tilt):
     t = np.atleast_1d(tilt)
     return WORLD_FROM_OPENSIM @ euler_pelvis(t, np.zeros_like(t), np.zeros_like(t))
@@ -77,37 +121,46 @@ class _Pose:
         self.idx = {s: [model.coordinate_index(f"{n}_{s}") for n in _SOLVED] for s in ("r", "l")}
         self.knee = {s: model.coordinate_index(f"knee_angle_{s}") for s in ("r", "l")}
         self.ankle = {s: model.coordinate_index(f"ankle_angle_{s}") for s in ("r", "l")}
-        self.base = full_coordinates(model, {}, 1)[0]
+        names = model.coordinate_names
+        self.lumbar = names.index("lumbar_extension") if "lumbar_extension" in names else None
+        self.base = full_coordinates(model, arm_posture(model), 1)[0]
 
     def coords(self, z, knee, ankle):
         c = self.base.copy()
         for s in ("r", "l"):
             c[self.idx[s]] = z[3:]
             c[self.knee[s]], c[self.ankle[s]] = knee, ankle
+        if self.lumbar is not None:  # equal shares: lumbar flexion = the pelvis' anterior tilt
+            c[self.lumbar] = LUMBAR_SHARE / (1.0 - LUMBAR_SHARE) * z[2]
         return c
 
     def pelvis(self, z):
         return np.array([0.0, z[0], z[1]]), _pelvis_rotation(z[2])[0]
 
-    def residual(self, z, knee, ankle, com_y):
+    def residual(self, z, knee, ankle, target, com=False):
+        """Foot pose error (6) and the pelvis tilt's (or, with ``com``, the centre of mass fore-aft) error."""
         pos, rot = self.pelvis(z)
-        r_calcn, p_calcn, com = self.fk(self.coords(z, knee, ankle), pos, rot)
+        r_calcn, p_calcn, c = self.fk(self.coords(z, knee, ankle), pos, rot)
         ang = Rotation.from_matrix(NEUTRAL_FOOT.T @ r_calcn[0]).as_rotvec()
-        return np.concatenate([p_calcn[0] - self.feet["r"], ang, [com[1] - com_y]])
+        return np.concatenate([p_calcn[0] - self.feet["r"], ang, [(c[1] if com else z[2]) - target]])
 
-    def solve(self, z, knee, ankle, com_y):
+    def com(self, z, knee, ankle):
+        pos, rot = self.pelvis(z)
+        return self.fk(self.coords(z, knee, ankle), pos, rot)[2]
+
+    def solve(self, z, knee, ankle, target, com=False):
         for _ in range(30):
-            f = self.residual(z, knee, ankle, com_y)
+            f = self.residual(z, knee, ankle, target, com)
             if np.abs(f).max() < 1e-11:
                 break
             jac = np.empty((7, 7))
             for j in range(7):
                 dz = np.zeros(7)
                 dz[j] = 1e-7
-                jac[:, j] = (self.residual(z + dz, knee, ankle, com_y) - f) / 1e-7
+                jac[:, j] = (self.residual(z + dz, knee, ankle, target, com) - f) / 1e-7
             step = np.linalg.solve(jac, f)
             for _try in range(20):  # backtracking: accept a step only if it lowers the residual
-                if np.abs(self.residual(z - step, knee, ankle, com_y)).max() < np.abs(f).max():
+                if np.abs(self.residual(z - step, knee, ankle, target, com)).max() < np.abs(f).max():
                     break
                 step = 0.5 * step
             z = z - step
@@ -116,30 +169,123 @@ class _Pose:
         return z
 
 
-def _standing_com_y(model, feet) -> float:
-    pose = _Pose(model, feet)
-    pos = feet["r"] - NEUTRAL_FOOT @ poses_in_pelvis(model, full_coordinates(model, {}, 1), ("calcn_r",))[1][0, 0]
-    return float(pose.fk(pose.base, pos, NEUTRAL_FOOT)[2][1]), pos
+def _hip_height(model, feet, knee: float, ankle: float) -> float:
+    """[m] height of the right hip centre above the floor for a flat right foot at ``feet['r']``."""
+    c = full_coordinates(model, {"knee_angle_r": np.array([knee]), "ankle_angle_r": np.array([ankle])}, 1)
+    rot, pos = poses_in_pelvis(model, c, ("calcn_r", "femur_r"))
+    hip_in_calcn = rot[0, 0].T @ (pos[0, 1] - pos[0, 0])
+    return float(feet["r"][2] + (NEUTRAL_FOOT @ hip_in_calcn)[2])
 
 
-def sit_to_stand_kinematics(model, n_frames: int, *, reverse: bool = False) -> Motion:
-    """Seat-off -> upright (or, with ``reverse``, upright -> seat contact), ``n_frames`` frames, no loads yet."""
+def seat_height_range(model) -> tuple[float, float]:
+    """[m] lowest and highest seat the model can sit on (seated knee :data:`SEATED_KNEE_RANGE_DEG`)."""
     feet = feet_in_stance(model)
-    sole = sole_of(model, "r")
-    balance_y = (feet["r"] + NEUTRAL_FOOT @ np.array([sole.heel[0] + BALANCE_POINT * (sole.toe[0] - sole.heel[0]),
-                                                       0.0, 0.0]))[1]
-    stand_y, stand_pos = _standing_com_y(model, feet)
+    a = np.radians(SEATED_ANKLE_DEG)
+    lo, hi = (_hip_height(model, feet, np.radians(k), a) - HIP_ABOVE_SEAT for k in SEATED_KNEE_RANGE_DEG[::-1])
+    return lo, hi
+
+
+def _seated_knee(model, feet, seat_height_m: float) -> float:
+    """[rad] knee flexion that puts the hip centre :data:`HIP_ABOVE_SEAT` above a seat of ``seat_height_m``."""
+    lo, hi = seat_height_range(model)
+    if not (np.isfinite(seat_height_m) and lo <= seat_height_m <= hi):
+        raise MotionParameterError(
+            f"seat height must be within [{lo:.3f}, {hi:.3f}] m for this model (seated knee flexion "
+            f"{SEATED_KNEE_RANGE_DEG[0]:g}-{SEATED_KNEE_RANGE_DEG[1]:g} deg with the feet flat), got {seat_height_m!r}")
+    a = np.radians(SEATED_ANKLE_DEG)
+    k0, k1 = np.radians(SEATED_KNEE_RANGE_DEG)
+    target = seat_height_m + HIP_ABOVE_SEAT
+    for _ in range(60):  # bisection: the hip height falls monotonically as the knee flexes
+        mid = 0.5 * (k0 + k1)
+        if _hip_height(model, feet, mid, a) > target:
+            k0 = mid
+        else:
+            k1 = mid
+    return 0.5 * (k0 + k1)
+
+
+def _bump(v, peak):
+    """C2 bump on v in [0, 1] (0 outside): v^3 (1 - v)^q with q = 3 (1 - peak) / peak, scaled to 1 at ``peak``."""
+    v = np.clip(v, 0.0, 1.0)
+    q = 3.0 * (1.0 - peak) / peak
+    return v**3 * (1.0 - v) ** q / (peak**3 * (1.0 - peak) ** q)
+
+
+def _hermite5(start, end: float, v, span: float):
+    """Quintic in v in [0, 1] from ``start`` = (value, d/du, d2/du2) (u = v * span + const) to ``end`` at rest."""
+    y0, d1, d2 = start[0], start[1] * span, start[2] * span**2
+    dy = end - y0
+    h0 = 1 - 10 * v**3 + 15 * v**4 - 6 * v**5
+    h1 = v - 6 * v**3 + 8 * v**4 - 3 * v**5
+    h2 = 0.5 * v**2 - 1.5 * v**3 + 1.5 * v**4 - 0.5 * v**5
+    return y0 + dy * (1.0 - h0) + d1 * h1 + d2 * h2
+
+
+def _profiles(u, knee0):
+    """Knee and ankle angles [rad] over the movement fraction ``u`` (seated until :data:`SEAT_OFF`)."""
+    v = np.clip((u - SEAT_OFF) / (1.0 - SEAT_OFF), 0.0, 1.0)
+    knee = knee0 * (1.0 - rise_profile(v, *KNEE_PROFILE))
+    a0 = np.radians(SEATED_ANKLE_DEG)
+    ankle = a0 * (1.0 - rise_profile(v / 0.8)) + np.radians(ANKLE_BUMP_DEG) * _bump(v, 0.2)
+    return knee, ankle
+
+
+def seat_and_feet_share(u) -> np.ndarray:
+    """Fraction of the load on the feet over the movement fraction ``u``: :data:`SEATED_FEET_SHARE` -> 1 (C2) by
+    seat-off, 1 after it."""
+    x = (np.asarray(u, float) - LOADING_START * SEAT_OFF) / ((1.0 - LOADING_START) * SEAT_OFF)
+    return SEATED_FEET_SHARE + (1.0 - SEATED_FEET_SHARE) * smoothstep(x)
+
+
+def seat_points(model, motion: Motion, seat_height_m: float) -> np.ndarray:
+    """[m] (n, 3) seat reference point: below the midpoint of the hip centres, on the seat surface."""
+    import mujoco
+
+    from ..dynamics.kinematics import states_from_motion
+
+    m = model.model
+    d = mujoco.MjData(m)
+    qpos = states_from_motion(model, motion).qpos
+    ids = [model.body_id("femur_r"), model.body_id("femur_l")]
+    out = np.empty((motion.n_frames, 3))
+    for k in range(motion.n_frames):
+        d.qpos[:] = qpos[k]
+        mujoco.mj_kinematics(m, d)
+        out[k] = d.xpos[ids].mean(axis=0)
+    out[:, 2] = seat_height_m
+    return out
+
+
+def sit_to_stand_kinematics(model, n_frames: int, *, reverse: bool = False,
+                            seat_height_m: float = DEFAULT_SEAT_HEIGHT_M) -> Motion:
+    """Sitting -> upright (or, with ``reverse``, upright -> sitting), ``n_frames`` frames, no loads yet."""
+    feet = feet_in_stance(model)
+    knee0 = _seated_knee(model, feet, float(seat_height_m))
     u = np.linspace(0.0, 1.0, n_frames)
-    s = rise_profile(u)
-    knee = np.radians(SEAT_OFF_KNEE_DEG) * (1.0 - s)
-    ankle = np.radians(SEAT_OFF_ANKLE_DEG) * (1.0 - rise_profile(u / 0.8))
-    com_y = balance_y + (stand_y - balance_y) * s
+    knee, ankle = _profiles(u, knee0)
     pose = _Pose(model, feet)
+    stand_pos = feet["r"] - NEUTRAL_FOOT @ poses_in_pelvis(model, pose.base[None], ("calcn_r",))[1][0, 0]
     z = np.zeros(7)
     z[:2] = stand_pos[1:]
+    def tilt_at(x):
+        lean = np.radians(TRUNK_LEAN_DEG) * _bump(x / LEAN_END, LEAN_PEAK / LEAN_END)
+        return -lean * (1.0 - LUMBAR_SHARE) if pose.lumbar is not None else -lean
+
+    seated = u <= SEAT_OFF + 1e-12
     zs = np.empty((n_frames, 7))
-    for k in range(n_frames - 1, -1, -1):  # from standing (known solution) back to seat-off, warm-started
-        z = pose.solve(z, knee[k], ankle[k], com_y[k])
+    for k in range(n_frames - 1, -1, -1):  # from standing back to sitting, warm-started; the seated frames' tilt
+        z = pose.solve(z, knee[k], ankle[k], tilt_at(u[k]))  # is the prescribed lean
+        zs[k] = z
+    # seat-off: centre of mass fore-aft position, velocity and acceleration (per unit u) of the seated phase
+    h = 1e-3
+    z_off = pose.solve(zs[seated][-1], knee0, ankle[0], tilt_at(SEAT_OFF))
+    ys = [pose.com(pose.solve(z_off, knee0, ankle[0], tilt_at(SEAT_OFF - j * h)), knee0, ankle[0])[1]
+          for j in range(3)]
+    com_y = _hermite5((ys[0], (3 * ys[0] - 4 * ys[1] + ys[2]) / (2 * h), (ys[0] - 2 * ys[1] + ys[2]) / h**2),
+                      pose.com(zs[-1], 0.0, 0.0)[1], np.clip((u - SEAT_OFF) / COM_SETTLE, 0.0, 1.0), COM_SETTLE)
+    z = z_off
+    for k in np.flatnonzero(~seated):  # after seat-off the centre of mass follows its path, forward from seat-off
+        z = pose.solve(z, knee[k], ankle[k], com_y[k], com=True)
         zs[k] = z
     coords = np.stack([pose.coords(zs[k], knee[k], ankle[k]) for k in range(n_frames)])
     position = np.stack([np.array([0.0, zs[k, 0], zs[k, 1]]) for k in range(n_frames)])
@@ -147,6 +293,8 @@ def sit_to_stand_kinematics(model, n_frames: int, *, reverse: bool = False) -> M
     if reverse:
         coords, position, rot = coords[::-1], position[::-1], rot[::-1]
     name = "stand-to-sit" if reverse else "sit-to-stand"
-    hip0 = np.degrees(zs[0, 3])
-    return Motion(u * RISE_DURATION, model.coordinate_names, coords, position, rot, (), name,
-                  f"built-in {name} (msk.motions.sit_to_stand; seat-off hip flexion {hip0:.1f} deg)", 100.0 * u)
+    k_off = int(np.argmin(np.abs(u - SEAT_OFF)))
+    return Motion(u * DURATION, model.coordinate_names, coords, position, rot, (), name,
+                  f"built-in {name} (msk.motions.sit_to_stand; seat {seat_height_m:.3f} m, seated knee "
+                  f"{np.degrees(knee0):.1f} deg, seat-off hip flexion {np.degrees(zs[k_off, 3]):.1f} deg)", 100.0 * u)
+
