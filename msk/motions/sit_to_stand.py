@@ -11,29 +11,36 @@ Posture
 * Feet flat and still, where they are in quiet standing; the motion is symmetric and stays in the mid-sagittal
   plane (no pelvis list or rotation).
 * Sitting: the hip centres :data:`HIP_ABOVE_SEAT` above the seat (ischial tuberosities and compressed soft
-  tissue below them), the ankles dorsiflexed :data:`SEATED_ANKLE_DEG` (feet a little behind the knees), the
-  trunk upright (pelvis at its standing tilt). The seated knee angle follows from the seat height (for the
-  generic model and the default 0.45 m seat ~90-100 deg, as reported: Schenkman 1990, Riley 1991); a seat the
-  legs cannot reach (:func:`seat_height_range`) is refused with :class:`~msk.errors.MotionParameterError`.
-* Until seat-off the knees and ankles keep their seated angles, so the thighs stay on the seat while the trunk
-  leans; after it (profiles :func:`~msk.motions.curves.rise_profile`, C2 at seat-off) the knees extend to 0,
-  the ankles dorsiflex :data:`ANKLE_BUMP_DEG` more (the shank keeps rotating forward just after seat-off) and
-  then return to 0.
-* The whole-body centre of mass moves forward from its seated place to its standing place along one monotone
-  profile (peak speed at :data:`COM_PEAK` of the movement, just before seat-off, so the body decelerates across
-  seat-off, the momentum transfer).
+  tissue below them), the ankles dorsiflexed :data:`SEATED_ANKLE_DEG` (feet drawn back under the knees, as people
+  prepare to rise), the trunk upright (pelvis at its standing tilt). The seated knee angle follows from the seat
+  height (~94 deg for the generic model on the default 0.45 m seat; ~90-100 deg reported: Schenkman 1990, Riley
+  1991); a seat the legs cannot reach (:func:`seat_height_range`) is refused with
+  :class:`~msk.errors.MotionParameterError`.
+* Flexion-momentum phase (until seat-off): knees and ankles keep their seated angles, so the hips stay on the
+  seat, while the trunk leans forward along a C2 bump (zero speed and acceleration at the start, peak lean at
+  :data:`LEAN_PEAK` of the movement, upright again at :data:`LEAN_END`). The peak lean is *solved* (secant) so
+  that at seat-off the capture point of the centre of mass (``y + v / w``, ``w = sqrt(g / z)``) lies
+  :data:`CAPTURE_MARGIN` in front of the heels: the forward momentum gained on the seat then carries the body over
+  its feet (for the armless model ~52 deg, for a model with a lumbar joint ~65 deg split between pelvis and
+  lumbar; trunk flexion 40-50 deg from vertical is reported at seat-off for healthy adults at a natural pace,
+  more for slow risers).
+* Extension phase (after seat-off): the knees extend to 0 (:data:`KNEE_PROFILE`, C2 at seat-off), the trunk lean
+  follows its bump, and the ankle is solved so that the centre of mass follows a path the feet can carry: a
+  linear inverted pendulum (:func:`_balanced_path`) from the seat-off state, its centre of pressure steering the
+  capture point to the standing place and kept on the sole, one correction for the trunk's angular momentum
+  from the full dynamics, a final smooth blend to rest.
 * Trunk lean: with a lumbar joint (``lumbar_extension`` in ``model.coordinate_names``) the lean is shared equally
   by the pelvis' anterior tilt and lumbar flexion (``lumbar_extension`` = pelvis tilt relative to standing:
-  :data:`LUMBAR_SHARE`; measured rises lean through both together, the lumbar joint a little more); without one
-  (MyoLeg's torso is welded to its pelvis) the pelvis tilts alone, and the hips flex further for the same lean.
-  Either way trunk flexion at seat-off comes out ~40-50 deg from vertical and hip flexion ~95-110 deg there, the
-  ranges reported (Schenkman 1990; Riley 1991).
+  :data:`LUMBAR_SHARE`; measured rises lean through both together); without one (MyoLeg's torso is welded to its
+  pelvis) the pelvis tilts alone, and the hips flex further for the same lean (seat-off hip flexion ~113 deg
+  armless, ~98 deg with the lumbar joint; 95-110 deg reported).
 * Arms (when the model has them): folded across the chest and held still: shoulder flexion 20 deg, internal
   rotation 60 deg, elbow flexion 95 deg (:data:`FOLDED_ARMS_DEG`).
 
-Solved at every frame (Newton, finite differences, warm-started from standing): pelvis height, fore-aft position
-and tilt, and hip flexion / adduction / rotation and subtalar angle of each leg, so that the right foot keeps its
-standing pose exactly (6 constraints; the left foot follows by symmetry) and the centre of mass is on its path.
+Solved at every frame (Newton, finite differences, warm-started): pelvis height, fore-aft position and tilt
+(after seat-off: the ankle instead of the tilt), and hip flexion / adduction / rotation and subtalar angle of each
+leg, so that the right foot keeps its standing pose exactly (6 constraints; the left foot follows by symmetry)
+and the tilt (after seat-off: the centre of mass fore-aft position) is on its path.
 
 Loads (:func:`seat_and_feet_share`)
 -----------------------------------
@@ -64,20 +71,22 @@ __all__ = ["sit_to_stand_kinematics", "feet_in_stance", "seat_height_range", "se
 
 DURATION = 2.0  # [s] sitting at rest -> upright at rest
 SEAT_OFF = 0.4  # seat-off, fraction of the movement
-TRUNK_LEAN_DEG = 50.0  # [deg] peak forward lean of the trunk from vertical
-LEAN_PEAK = 0.5  # peak lean, fraction of the movement (after seat-off)
-LEAN_END = 0.9  # trunk upright again
-COM_SETTLE = 0.6  # the centre of mass reaches its standing place (at rest) this long after seat-off (fraction)
+LEAN_PEAK = 0.55  # peak lean, fraction of the movement (after seat-off)
+LEAN_END = 1.0  # trunk upright again
+COM_SETTLE = 0.6  # first guess of the path after seat-off: at the standing place this long after it (fraction)
 KNEE_PROFILE = (3.0, 4.0)  # knee extension after seat-off: I_v(a, b), peak speed at 40 % of the extension
 DEFAULT_SEAT_HEIGHT_M = 0.45  # [m] a standard chair for the generic (~1.70-1.75 m) subject
 HIP_ABOVE_SEAT = 0.09  # [m] hip centre above the seat surface when sitting
-SEATED_ANKLE_DEG = 18.0
-ANKLE_BUMP_DEG = 5.0
+SEATED_ANKLE_DEG = 22.0
+ANKLE_BUMP_DEG = 5.0  # ankle guess after seat-off (the warm start of the march; the ankle is then solved)
 SEATED_KNEE_RANGE_DEG = (60.0, 125.0)  # seated knee flexion the model may sit with
 SEATED_FEET_SHARE = 0.25
 LOADING_START = 0.6  # the feet start taking the seat's load at this fraction of the time to seat-off
 LUMBAR_SHARE = 0.5  # fraction of the trunk lean taken by the lumbar joint when the model has one
 FOLDED_ARMS_DEG = {"arm_flex": 20.0, "arm_add": 0.0, "arm_rot": 60.0, "elbow_flex": 95.0, "pro_sup": 0.0}
+CAPTURE_GAIN = 1.0
+CAPTURE_MARGIN = 0.03  # [m] capture point at seat-off this far in front of the heel
+BALANCE_ITERATIONS = 2
 _SOLVED = ("hip_flexion", "hip_adduction", "hip_rotation", "subtalar_angle")
 
 
@@ -143,6 +152,33 @@ class _Pose:
         r_calcn, p_calcn, c = self.fk(self.coords(z, knee, ankle), pos, rot)
         ang = Rotation.from_matrix(NEUTRAL_FOOT.T @ r_calcn[0]).as_rotvec()
         return np.concatenate([p_calcn[0] - self.feet["r"], ang, [(c[1] if com else z[2]) - target]])
+
+    def solve_ankle(self, z, knee, tilt, com_y):
+        """After seat-off: the same unknowns but the ankle in place of the (prescribed) tilt, the centre of mass
+        fore-aft position as the 7th equation. z[2] holds the ankle angle in and out."""
+        def res(x):
+            y = x.copy()
+            y[2] = tilt
+            return self.residual(y, knee, x[2], com_y, com=True)
+
+        for _ in range(30):
+            f = res(z)
+            if np.abs(f).max() < 1e-11:
+                break
+            jac = np.empty((7, 7))
+            for j in range(7):
+                dz = np.zeros(7)
+                dz[j] = 1e-7
+                jac[:, j] = (res(z + dz) - f) / 1e-7
+            step = np.linalg.solve(jac, f)
+            for _try in range(20):
+                if np.abs(res(z - step)).max() < np.abs(f).max():
+                    break
+                step = 0.5 * step
+            z = z - step
+        else:
+            raise RuntimeError(f"sit-to-stand posture did not converge (residual {np.abs(f).max():.2e})")
+        return z
 
     def com(self, z, knee, ankle):
         pos, rot = self.pelvis(z)
@@ -211,6 +247,88 @@ def _bump(v, peak):
     return v**3 * (1.0 - v) ** q / (peak**3 * (1.0 - peak) ** q)
 
 
+def _seat_off_capture(pose, z_stand, knee0, ankle0, lean_deg):
+    """[m] fore-aft capture point ``y + v / w`` of the centre of mass at seat-off for a peak lean ``lean_deg``."""
+    def tilt_at(x):
+        lean = np.radians(lean_deg) * _bump(x / LEAN_END, LEAN_PEAK / LEAN_END)
+        return -lean * (1.0 - LUMBAR_SHARE) if pose.lumbar is not None else -lean
+
+    z = z_stand
+    for t in np.linspace(0.0, 1.0, 8)[1:]:  # continuation from standing to the seat-off posture
+        z = pose.solve(z, t * knee0, t * ankle0, t * tilt_at(SEAT_OFF))
+    h = 1e-3
+    c = [pose.com(pose.solve(z, knee0, ankle0, tilt_at(SEAT_OFF - j * h)), knee0, ankle0) for j in range(3)]
+    v = (3 * c[0][1] - 4 * c[1][1] + c[2][1]) / (2 * h) / DURATION
+    return c[0][1] + v / np.sqrt(9.81 / c[0][2])
+
+
+def _lean_for_capture(pose, z_stand, knee0, ankle0, target_y) -> float:
+    """[deg] peak trunk lean that puts the seat-off capture point at ``target_y`` (secant method)."""
+    x0, x1 = 45.0, 55.0
+    f0 = _seat_off_capture(pose, z_stand, knee0, ankle0, x0) - target_y
+    for _ in range(12):
+        f1 = _seat_off_capture(pose, z_stand, knee0, ankle0, x1) - target_y
+        if abs(f1) < 1e-3:
+            break
+        x0, x1, f0 = x1, float(np.clip(x1 - f1 * (x1 - x0) / (f1 - f0), 20.0, 80.0)), f1
+    else:
+        raise RuntimeError(f"no trunk lean in 20-80 deg brings the body over its feet at seat-off ({f1:+.3f} m)")
+    return x1
+
+
+def _balanced_path(u, com_z, y_off, v_off, a_off, stand_y, foot, correction):
+    """Centre of mass fore-aft path [m] after seat-off that the feet can carry, and its centre of pressure.
+
+    Linear inverted pendulum with the centre of mass height ``com_z`` (n,) of the previous iterate:
+    ``y'' = w^2 (y - p)``, ``w^2 = (g + z'') / z``, the centre of pressure ``p`` steering the capture point
+    ``xi = y + y' / w`` to the standing place (``p = xi + CAPTURE_GAIN (xi - stand_y)``), kept on the sole
+    (``foot`` = (toe, heel) fore-aft, 1 cm inside), blended in from the seated phase's value at seat-off over the
+    first 0.1 s (no jump of the ground reaction), minus ``correction`` (n,) (the trunk's angular momentum, which
+    the pendulum lacks). Integrated with 1 ms steps from the seat-off state; a final smooth blend puts the centre
+    of mass at rest at its standing place.
+    """
+    t_frames = (u - SEAT_OFF) * DURATION
+    span = (1.0 - SEAT_OFF) * DURATION
+    dt = 1e-3
+    t = np.arange(0.0, span + dt / 2, dt)
+    tu = u * DURATION
+    zc = np.interp(SEAT_OFF * DURATION + t, tu, com_z)
+    zdd = np.interp(SEAT_OFF * DURATION + t, tu, np.gradient(np.gradient(com_z, tu), tu))
+    w2 = (9.81 + zdd) / zc
+    corr = np.interp(SEAT_OFF * DURATION + t, tu, correction)
+    y, v = y_off, v_off / DURATION
+    p_off = y_off - a_off / DURATION**2 / w2[0]
+    lo, hi = min(foot) + 0.01, max(foot) - 0.01
+    ys, ps = np.empty(t.size), np.empty(t.size)
+    for i in range(t.size):
+        w = np.sqrt(w2[i])
+        xi = y + v / w
+        blend = smoothstep(t[i] / 0.1)
+        p = np.clip(xi + CAPTURE_GAIN * (xi - stand_y), lo, hi) * blend + p_off * (1.0 - blend) - corr[i]
+        ys[i], ps[i] = y, p
+        acc = w2[i] * (y - p)
+        v += acc * dt
+        y += v * dt
+    ys = ys + (stand_y - ys[-1]) * smoothstep((t - 0.6 * span) / (0.4 * span))
+    after = t_frames > 0
+    out = np.full(u.shape, np.nan)
+    out[after] = np.interp(t_frames[after], t, ys)
+    return out, np.interp(np.clip(t_frames, 0.0, span), t, ps)
+
+
+def _cop_error(model, pose, zs, knee, ankle, u, com_y, cop):
+    """[m] (n,) fore-aft centre of pressure of the whole-body dynamics minus the pendulum's, after seat-off."""
+    from .grf import dynamic_cop, required_wrench
+
+    coords = np.stack([pose.coords(zs[k], knee[k], ankle[k]) for k in range(u.size)])
+    position = np.stack([np.array([0.0, zs[k, 0], zs[k, 1]]) for k in range(u.size)])
+    motion = Motion(u * DURATION, pose.model.coordinate_names, coords, position, _pelvis_rotation(zs[:, 2]))
+    p, _free = dynamic_cop(*required_wrench(model, motion))
+    # after seat-off, faded out where the final blend (not the pendulum) brings the body to rest
+    fade = 1.0 - smoothstep((u - SEAT_OFF - 0.6 * (1.0 - SEAT_OFF)) / (0.4 * (1.0 - SEAT_OFF)))
+    return np.where(u > SEAT_OFF, p[:, 1] - cop, 0.0) * fade
+
+
 def _hermite5(start, end: float, v, span: float):
     """Quintic in v in [0, 1] from ``start`` = (value, d/du, d2/du2) (u = v * span + const) to ``end`` at rest."""
     y0, d1, d2 = start[0], start[1] * span, start[2] * span**2
@@ -267,8 +385,12 @@ def sit_to_stand_kinematics(model, n_frames: int, *, reverse: bool = False,
     stand_pos = feet["r"] - NEUTRAL_FOOT @ poses_in_pelvis(model, pose.base[None], ("calcn_r",))[1][0, 0]
     z = np.zeros(7)
     z[:2] = stand_pos[1:]
+    sole = sole_of(model, "r")
+    heel, toe = ((feet["r"] + NEUTRAL_FOOT @ np.array([x, 0.0, 0.0]))[1] for x in (sole.heel[0], sole.toe[0]))
+    lean_deg = _lean_for_capture(pose, z, knee0, ankle[0], heel - CAPTURE_MARGIN * np.sign(heel - toe))
+
     def tilt_at(x):
-        lean = np.radians(TRUNK_LEAN_DEG) * _bump(x / LEAN_END, LEAN_PEAK / LEAN_END)
+        lean = np.radians(lean_deg) * _bump(x / LEAN_END, LEAN_PEAK / LEAN_END)
         return -lean * (1.0 - LUMBAR_SHARE) if pose.lumbar is not None else -lean
 
     seated = u <= SEAT_OFF + 1e-12
@@ -276,17 +398,32 @@ def sit_to_stand_kinematics(model, n_frames: int, *, reverse: bool = False,
     for k in range(n_frames - 1, -1, -1):  # from standing back to sitting, warm-started; the seated frames' tilt
         z = pose.solve(z, knee[k], ankle[k], tilt_at(u[k]))  # is the prescribed lean
         zs[k] = z
-    # seat-off: centre of mass fore-aft position, velocity and acceleration (per unit u) of the seated phase
+    # seat-off: centre of mass fore-aft position and velocity of the seated phase (per unit u)
     h = 1e-3
     z_off = pose.solve(zs[seated][-1], knee0, ankle[0], tilt_at(SEAT_OFF))
-    ys = [pose.com(pose.solve(z_off, knee0, ankle[0], tilt_at(SEAT_OFF - j * h)), knee0, ankle[0])[1]
-          for j in range(3)]
-    com_y = _hermite5((ys[0], (3 * ys[0] - 4 * ys[1] + ys[2]) / (2 * h), (ys[0] - 2 * ys[1] + ys[2]) / h**2),
-                      pose.com(zs[-1], 0.0, 0.0)[1], np.clip((u - SEAT_OFF) / COM_SETTLE, 0.0, 1.0), COM_SETTLE)
-    z = z_off
-    for k in np.flatnonzero(~seated):  # after seat-off the centre of mass follows its path, forward from seat-off
-        z = pose.solve(z, knee[k], ankle[k], com_y[k], com=True)
-        zs[k] = z
+    cs = [pose.com(pose.solve(z_off, knee0, ankle[0], tilt_at(SEAT_OFF - j * h)), knee0, ankle[0]) for j in range(3)]
+    y_off, v_off = cs[0][1], (3 * cs[0][1] - 4 * cs[1][1] + cs[2][1]) / (2 * h)
+    a_off = (cs[0][1] - 2 * cs[1][1] + cs[2][1]) / h**2
+    after = np.flatnonzero(~seated)
+    stand_y = pose.com(zs[-1], 0.0, 0.0)[1]
+    com_y = _hermite5((y_off, v_off, a_off), stand_y, np.clip((u - SEAT_OFF) / COM_SETTLE, 0.0, 1.0), COM_SETTLE)
+    correction, cop = np.zeros(n_frames), None
+    tilts = np.array([tilt_at(x) for x in u])
+    for it in range(BALANCE_ITERATIONS + 1):
+        z = z_off.copy()
+        z[2] = ankle[0]
+        for k in after:  # after seat-off the centre of mass follows its path (the ankle solved), from seat-off
+            z = pose.solve_ankle(z, knee[k], tilts[k], com_y[k])
+            zs[k] = z
+            ankle[k] = z[2]
+            zs[k, 2] = tilts[k]
+            z = z.copy()
+        if it == BALANCE_ITERATIONS:
+            break
+        com = np.stack([pose.com(zs[k], knee[k], ankle[k]) for k in range(n_frames)])
+        if it > 0:
+            correction = correction + _cop_error(model, pose, zs, knee, ankle, u, com_y, cop)
+        com_y, cop = _balanced_path(u, com[:, 2], y_off, v_off, a_off, stand_y, (toe, heel), correction)
     coords = np.stack([pose.coords(zs[k], knee[k], ankle[k]) for k in range(n_frames)])
     position = np.stack([np.array([0.0, zs[k, 0], zs[k, 1]]) for k in range(n_frames)])
     rot = _pelvis_rotation(zs[:, 2])
@@ -296,5 +433,6 @@ def sit_to_stand_kinematics(model, n_frames: int, *, reverse: bool = False,
     k_off = int(np.argmin(np.abs(u - SEAT_OFF)))
     return Motion(u * DURATION, model.coordinate_names, coords, position, rot, (), name,
                   f"built-in {name} (msk.motions.sit_to_stand; seat {seat_height_m:.3f} m, seated knee "
-                  f"{np.degrees(knee0):.1f} deg, seat-off hip flexion {np.degrees(zs[k_off, 3]):.1f} deg)", 100.0 * u)
+                  f"{np.degrees(knee0):.1f} deg, peak trunk lean {lean_deg:.1f} deg, seat-off hip flexion "
+                  f"{np.degrees(zs[k_off, 3]):.1f} deg)", 100.0 * u)
 

@@ -59,16 +59,11 @@ def test_feet_only_push(model, name):
         assert g.force[:, 2].min() > -1e-9 * model.weight
 
 
-_STS_COP_MISS = ("rising from the seat, the feet's centre of pressure passes up to ~8 cm behind the heel just "
-                 "after seat-off (the prescribed trunk lean and centre-of-mass path do not yet keep the dynamic "
-                 "centre of pressure on the feet)")
-
-
-@pytest.mark.parametrize("name", [pytest.param("sit-to-stand", marks=pytest.mark.xfail(reason=_STS_COP_MISS)),
-                                  pytest.param("stand-to-sit", marks=pytest.mark.xfail(reason=_STS_COP_MISS)),
-                                  "one-leg-stance"])
+@pytest.mark.parametrize("name", ["sit-to-stand", "stand-to-sit", "one-leg-stance"])
 def test_centre_of_pressure_stays_under_the_feet(model, name):
-    """Planted flat feet: each centre of pressure lies on the sole (between heel and toe, within the foot width)."""
+    """Planted flat feet: each centre of pressure lies on the sole (between heel and toe, within the foot width;
+    rising from a seat the dynamic centre of pressure is on the feet because the path after seat-off is built for
+    it, msk.motions.sit_to_stand)."""
     from msk.motions.foot import sole_of
 
     motion = _motion(model, name)
@@ -315,7 +310,6 @@ def test_sit_to_stand_hip_extensor_moment_peaks_near_seat_off(model):
     assert np.abs(hip[u < 0.5 * SEAT_OFF]).max() < 0.2  # sitting upright: the seat holds the body
 
 
-@pytest.mark.xfail(strict=True, reason="measured 1.52 N m/kg on the armless model (trunk lean all at the hip)")
 def test_sit_to_stand_hip_extensor_peak_in_published_range(model):
     """Hip extensor moment peak ~0.8-1.2 N m/kg near seat-off (Yoshioka et al. 2007, BioMed Eng OnLine 6:26);
     allowed 0.6-1.4 for the spread between subjects."""
@@ -337,9 +331,10 @@ def test_sit_to_stand_starts_with_the_seat_carrying_the_body(model, sit_to_stand
     assert r.hip.magnitude_bw[0] < 200.0 and r.knee.magnitude_bw[0] < 150.0
 
 
-@pytest.mark.xfail(strict=True, reason="measured hip 9.3 BW, knee 12.8 BW, reserves up to 22 N m on the armless "
-                                       "model: the hip extensors saturate at ~115 deg flexion and the hamstrings "
-                                       "co-contract with the vasti")
+@pytest.mark.xfail(strict=True, reason="measured hip 6.5 BW, knee 10.5 BW, reserves up to 9.4 N m on the armless "
+                                       "model: at ~116 deg hip flexion the gluteus maximus is weak, the hamstrings "
+                                       "supply the hip extensor moment and the vasti must overcome their knee "
+                                       "flexion")
 def test_sit_to_stand_joint_loads_physiological(model, sit_to_stand_result):
     """Instrumented implants: ~2 BW rising from a chair (Bergmann et al. 2001, J Biomech 34:859); allowed hip
     <= 3.5 BW and knee <= 4 BW with reserves <= 5 % of the net joint moment."""
@@ -352,8 +347,8 @@ def test_sit_to_stand_joint_loads_physiological(model, sit_to_stand_result):
     assert np.abs(r.reserves).max() <= 0.05 * np.abs(tau).max()
 
 
-@pytest.mark.xfail(strict=True, reason="measured 85.6 deg at seat-off on the armless model: the welded trunk "
-                                       "tilts the pelvis, and the cup with it, ~57 deg forward")
+@pytest.mark.xfail(strict=True, reason="measured 83.6 deg just after seat-off on the armless model: the welded "
+                                       "trunk tilts the pelvis, and the cup with it, 50 deg forward")
 def test_sit_to_stand_hip_force_stays_inside_the_default_cup(model, sit_to_stand_result):
     """The hip force stays < 80 deg from the axis of the default cup (40 deg inclination, 15 deg anteversion), so
     it never points beyond the liner's rim."""
@@ -379,7 +374,7 @@ def _sts_reference_phase(tab, seat_off):
 @pytest.mark.reference
 @pytest.mark.parametrize("coordinate", ["hip_flexion_r", "knee_angle_r",
                                         pytest.param("ankle_angle_r", marks=pytest.mark.xfail(
-                                            strict=True, reason="measured r = 0.69: the ankle is held at its "
+                                            strict=True, reason="measured r = 0.72: the ankle is held at its "
                                                                 "seated angle until seat-off, where people "
                                                                 "dorsiflex ~7 deg")),
                                         "pelvis_tilt", "lumbar_extension"])
