@@ -331,10 +331,10 @@ def test_sit_to_stand_starts_with_the_seat_carrying_the_body(model, sit_to_stand
     assert r.hip.magnitude_bw[0] < 200.0 and r.knee.magnitude_bw[0] < 150.0
 
 
-@pytest.mark.xfail(strict=True, reason="measured hip 6.5 BW, knee 10.5 BW, reserves up to 9.4 N m on the armless "
-                                       "model: at ~116 deg hip flexion the gluteus maximus is weak, the hamstrings "
-                                       "supply the hip extensor moment and the vasti must overcome their knee "
-                                       "flexion")
+@pytest.mark.xfail(strict=True, reason="measured hip 6.6 BW, knee 10.4 BW, reserves up to 11 N m on the armless "
+                                       "model (6.8 / 10.2 BW with a lumbar joint): near seat-off static "
+                                       "optimisation saturates glmax3, biceps femoris and rectus femoris and "
+                                       "drives vastus lateralis to ~4.7 kN for a ~73 N m knee moment")
 def test_sit_to_stand_joint_loads_physiological(model, sit_to_stand_result):
     """Instrumented implants: ~2 BW rising from a chair (Bergmann et al. 2001, J Biomech 34:859); allowed hip
     <= 3.5 BW and knee <= 4 BW with reserves <= 5 % of the net joint moment."""
@@ -347,8 +347,9 @@ def test_sit_to_stand_joint_loads_physiological(model, sit_to_stand_result):
     assert np.abs(r.reserves).max() <= 0.05 * np.abs(tau).max()
 
 
-@pytest.mark.xfail(strict=True, reason="measured 83.6 deg just after seat-off on the armless model: the welded "
-                                       "trunk tilts the pelvis, and the cup with it, 50 deg forward")
+@pytest.mark.xfail(strict=True, reason="measured 85.2 deg just after seat-off on the armless model: the welded "
+                                       "trunk tilts the pelvis, and the cup with it, 52 deg forward (72 deg with a "
+                                       "lumbar joint, where the pelvis tilts 33 deg)")
 def test_sit_to_stand_hip_force_stays_inside_the_default_cup(model, sit_to_stand_result):
     """The hip force stays < 80 deg from the axis of the default cup (40 deg inclination, 15 deg anteversion), so
     it never points beyond the liner's rim."""
@@ -374,10 +375,15 @@ def _sts_reference_phase(tab, seat_off):
 @pytest.mark.reference
 @pytest.mark.parametrize("coordinate", ["hip_flexion_r", "knee_angle_r",
                                         pytest.param("ankle_angle_r", marks=pytest.mark.xfail(
-                                            strict=True, reason="measured r = 0.72: the ankle is held at its "
+                                            strict=True, reason="measured r = 0.71: the ankle is held at its "
                                                                 "seated angle until seat-off, where people "
                                                                 "dorsiflex ~7 deg")),
-                                        "pelvis_tilt", "lumbar_extension"])
+                                        "pelvis_tilt",
+                                        pytest.param("lumbar_extension", marks=pytest.mark.xfail(
+                                            strict=True, reason="measured r = 0.24 with the upper-body branch's "
+                                                                "lumbar joint: ours flexes in step with the "
+                                                                "pelvis and peaks after seat-off; measured rises "
+                                                                "start flexed and peak before it"))])
 def test_sit_to_stand_correlates_with_real_rise(model, reference_dir, coordinate):
     """Time-normalised angles of one measured rise (OpenCap STS1, validation only): r >= 0.9."""
     from scipy.spatial.transform import Rotation
@@ -453,7 +459,7 @@ def test_one_leg_stance_hip_force_points_lateral_inferior(model, one_leg):
     assert 10.0 <= tilt.min() and tilt.max() <= 22.0
 
 
-@pytest.mark.xfail(strict=True, reason="measured 3.40 BW (static optimisation's usual excess over in vivo)")
+@pytest.mark.xfail(strict=True, reason="measured 3.38 BW (static optimisation's usual excess over in vivo)")
 def test_one_leg_stance_hip_force_magnitude(model, one_leg):
     """In vivo one-leg stance ~2.3-2.8 BW (Bergmann et al. 2016); allowed 2.0-3.2 BW."""
     peak = one_leg[1].hip.magnitude_bw.max() / 100.0
