@@ -8,6 +8,7 @@ output files are written atomically.
 
 from __future__ import annotations
 
+import re
 import sys
 import time as time_module
 from pathlib import Path
@@ -15,10 +16,11 @@ from typing import TextIO
 
 import numpy as np
 
-from .errors import MotionFormatError, MskError, OutputExistsError
+from .errors import MotionFormatError, MskError
 from .options import HipstressOptions, LinerRunOptions, SimulateOptions
 from .report import (
     cycle_percent,
+    excluded_frames,
     hip_table,
     msk_summary,
     print_cartilage,
@@ -29,20 +31,8 @@ from .report import (
 
 GRAVITY = 9.81  # [m/s^2], as in MyoLeg (opt.gravity)
 
-__all__ = ["prepare_output_dir", "TqdmProgress", "read_force_history", "load_motion", "build_run_model",
+__all__ = ["check_inputs", "TqdmProgress", "load_motion", "build_run_model",
            "write_replay", "run_simulate", "run_liner", "run_hipstress"]
-
-
-def prepare_output_dir(path: Path, *, overwrite: bool) -> Path:
-    """Create ``path``; refuse a non-empty existing folder unless ``overwrite`` (then files are replaced)."""
-    path = Path(path)
-    if path.exists() and not path.is_dir():
-        raise OutputExistsError(f"output path {path} exists and is not a folder")
-    if path.is_dir() and any(p for p in path.iterdir() if not p.name.startswith(".")) and not overwrite:
-        raise OutputExistsError(f"output folder {path} is not empty; pass --overwrite to replace its results "
-                                "or choose another --out")
-    path.mkdir(parents=True, exist_ok=True)
-    return path
 
 
 class TqdmProgress:
@@ -69,56 +59,38 @@ class TqdmProgress:
             self._bar = None
 
 
-def read_force_history(path: Path, columns=None) -> tuple[np.ndarray, np.ndarray, tuple[str, str, str]]:
-    """Time [s] (n,) and force (n, 3) from a .sto/.mot (OpenSim) or .csv file (``time`` first column).
-
-    columns: three column names; default the first three columns after time. Raises MotionFormatError naming
-    the file and column.
-    """
-    from .io.opensim import read_opensim_table
-    from .record.tables import read_csv
-
-    path = Path(path)
-    if not path.is_file():
-        raise MotionFormatError("force file not found", path=str(path))
-    suffix = path.suffix.lower()
-    if suffix in (".sto", ".mot"):
-        table = read_opensim_table(path)
-        time, labels, data = table.time, table.labels, table.data
-    elif suffix == ".csv":
-        try:
-            table = read_csv(path)
-        except ValueError as exc:  # the generic table reader names the line; re-raise in the package's error type
-            raise MotionFormatError(f"not a readable CSV force table ({exc})", path=str(path)) from None
-        time, labels, data = table.time, table.names, table.values
-    else:
-        raise MotionFormatError(f"unsupported force file type {suffix!r}; expected .sto, .mot or .csv", path=str(path))
-    labels = tuple(labels)
-    if columns is None:
-        if len(labels) < 3:
-            raise MotionFormatError(f"need three force columns after time, found {list(labels)}", path=str(path))
-        columns = labels[:3]
-    idx = []
-    for c in columns:
-        if c not in labels:
-            raise MotionFormatError(f"no such column; available: {list(labels)}", path=str(path), column=c)
-        idx.append(labels.index(c))
-    force = np.asarray(data, dtype=float)[:, idx]
-    bad = ~np.isfinite(force).all(axis=1)
-    if bad.any():
-        raise MotionFormatError("force is not finite (NaN or inf)", path=str(path), frame=int(np.flatnonzero(bad)[0]))
-    return np.asarray(time, dtype=float), force, tuple(columns)
-
-
 def run_liner(opts: LinerRunOptions, *, stream: TextIO = sys.stdout) -> dict:
     """``msk liner``: liner contact from a force history file; writes liner_contact.{csv,sto,png}, summary.json."""
+    from .result_set import check_output_dir, staged_result_set
+
+    check_output_dir(opts.out, overwrite=opts.overwrite)
+    from .io.force_history import read_force_history
+    from .plausibility import check_force_history
+
+    time, force, cols = read_force_history(opts.forces, opts.columns, joint=opts.joint, on=opts.joint_on,
+                                           frame=opts.joint_frame)
+    if opts.joint is not None and opts.frame == "pelvis":
+        expressed = re.match(r".*_in_(?P<frame>.+)_f[xyz]$", cols[0])
+        if expressed is None or expressed["frame"] != "pelvis":
+            raise MotionFormatError(
+                f"the liner needs the force on the head in the pelvis frame, but the {opts.joint} columns "
+                f"{list(cols)} are expressed in {expressed['frame'] if expressed else 'an unknown frame'}; run "
+                "OpenSim's JointReaction with express_in_frame pelvis (or the parent), or give --joint-frame "
+                "pelvis", path=str(opts.forces))
+    if opts.body_weight is not None:
+        force = force * (opts.body_weight / 100.0)
+    notes = check_force_history(force, source=str(opts.forces), body_weight_n=opts.body_weight)
+    with staged_result_set(opts.out, overwrite=opts.overwrite) as out:
+        summary = _liner_into(opts, out, time, force, cols, notes)
+    print_liner(stream, summary)
+    stream.write(f"\nwrote {opts.out}/liner_contact.csv, .sto, .png and summary.json\n")
+    return summary
+
+
+def _liner_into(opts: LinerRunOptions, out: Path, time: np.ndarray, force: np.ndarray, cols, notes) -> dict:
     from .contact_stage import liner_entry, liner_stage, liner_summary
     from .record.tables import write_summary_json
 
-    time, force, cols = read_force_history(opts.forces, opts.columns)
-    if opts.body_weight is not None:
-        force = force * (opts.body_weight / 100.0)
-    out = prepare_output_dir(opts.out, overwrite=opts.overwrite)
     progress = TqdmProgress("liner contact", enabled=not opts.quiet)
     if opts.frame == "pelvis":
         stage = liner_stage(force, time, opts.liner, opts.side, progress=progress)
@@ -135,11 +107,9 @@ def run_liner(opts: LinerRunOptions, *, stream: TextIO = sys.stdout) -> dict:
     progress.close()
     liner_info = liner_summary_entries.pop("liner")
     summary = {"source": str(opts.forces), "force_columns": list(cols), "force_frame": opts.frame,
-               "n_frames": int(time.size), "liner": liner_info, **liner_summary_entries}
+               "n_frames": int(time.size), "liner": liner_info, "notes": list(notes), **liner_summary_entries}
     write_contact_outputs(out, "liner_contact", time, series, title="Liner contact")
     write_summary_json(out / "summary.json", summary)
-    print_liner(stream, summary)
-    stream.write(f"\nwrote {out}/liner_contact.csv, .sto, .png and summary.json\n")
     return summary
 
 
@@ -154,17 +124,30 @@ def run_hipstress(opts: HipstressOptions, *, stream: TextIO = sys.stdout) -> dic
     return {"hipstress_peak_pressure_mpa": case.peak * 1e-6, "hipstress_pole_deg": float(np.degrees(case.pole))}
 
 
-def load_motion(opts: SimulateOptions, model):
-    """The motion the options name: a built-in one (on ``model``) or the user's OpenSim files."""
+def load_motion(opts: SimulateOptions, model) -> tuple:
+    """The motion the options name, a built-in one (on ``model``) or the user's OpenSim files, and the summary
+    entries that describe where its ground reactions come from.
+
+    OpenSim coordinates keep every column the model has (the lumbar and arm columns with the whole-body model);
+    without ``--grf`` the ground reactions are predicted from the kinematics (:mod:`msk.motions.grf_from_kinematics`).
+    """
     if opts.kinematics is not None:
         from .io.convert import load_opensim_motion
 
-        return load_opensim_motion(opts.kinematics, opts.grf, opts.external_loads, in_degrees=opts.in_degrees,
-                                   time_range=opts.time_range,
-                                   unknown_coordinates="drop" if opts.ignore_unknown_coordinates else "error")
+        motion = load_opensim_motion(opts.kinematics, opts.grf, opts.external_loads, in_degrees=opts.in_degrees,
+                                     time_range=opts.time_range, model_coordinates=model.coordinate_names,
+                                     unknown_coordinates="drop" if opts.ignore_unknown_coordinates else "error")
+        if opts.grf is not None:
+            return motion, {"ground_reactions": f"measured ({opts.grf})"}
+        from .motions.grf_from_kinematics import ground_reactions_from_kinematics
+
+        contact = ground_reactions_from_kinematics(model, motion)
+        return contact.applied_to(motion), {"ground_reactions": "predicted from kinematics",
+                                            "ground_contact": contact.summary()}
     from .motions import builtin_motion
 
-    return builtin_motion(opts.motion, side=opts.side, n_frames=opts.frames, model=model)
+    motion = builtin_motion(opts.motion, side=opts.side, n_frames=opts.frames, model=model)
+    return motion, {"ground_reactions": "from the model's whole-body dynamics (built-in motion)"}
 
 
 def build_run_model(opts: SimulateOptions):
@@ -176,36 +159,98 @@ def build_run_model(opts: SimulateOptions):
                             cup_inclination_deg=opts.liner.cup_inclination_deg,
                             cup_anteversion_deg=opts.liner.cup_anteversion_deg)
     return build_model(scale=scale, implant=implant, hip_wraps=not opts.myoleg_paths,
-                       lai_glmax=not opts.rajagopal_glmax)
+                       lai_glmax=not opts.rajagopal_glmax, upper_body=opts.upper_body)
 
 
 def _model_entry(model) -> dict:
     scale = model.scale
-    return {"name": "MyoLeg (myo-sim)", "hip_wraps": model.hip_wraps, "lai2017_glmax_tendons": model.lai_glmax,
+    return {"name": "MyoLeg (myo-sim)", "upper_body": model.upper_body, "hip_wraps": model.hip_wraps,
+            "lai2017_glmax_tendons": model.lai_glmax,
             "knee_centre": "Rajagopal 2016 (tibia_r_offset)", "mass_kg": None if scale is None else scale.mass_kg,
             "height_m": None if scale is None else scale.height_m}
 
 
-def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout) -> dict:
-    """``msk simulate``: the main job. Writes hip_contact.{sto,csv,png}, contact tables, summary.json, replay.rrd."""
-    from .pipeline import simulate
-    from .record.plots import plot_hip_force
-    from .record.tables import write_csv, write_sto, write_summary_json
+def check_inputs(opts: SimulateOptions) -> None:
+    """Every input file of the options exists and is a file (before any model is built)."""
+    for label, path in (("--kinematics", opts.kinematics), ("--grf", opts.grf),
+                        ("--external-loads", opts.external_loads)):
+        if path is not None and not Path(path).is_file():
+            raise MotionFormatError(f"{label} file not found" if not Path(path).exists()
+                                    else f"{label} is not a file", path=str(path))
 
-    t_start = time_module.perf_counter()
-    viewer_error = None
-    out = prepare_output_dir(opts.out, overwrite=opts.overwrite)
+
+#: files a run writes to give the simulated case back in OpenSim's formats
+MOTION_FILE, GRF_FILE, EXTERNAL_LOADS_FILE = "motion.mot", "grf.mot", "external_loads.xml"
+
+
+def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout, started: float | None = None) -> dict:
+    """``msk simulate``: the main job. Writes, as one result set (:mod:`msk.result_set`): hip_contact.{sto,csv,png},
+    the contact tables, summary.json, replay.rrd, and the simulated motion as OpenSim files (motion.mot in degrees,
+    grf.mot + external_loads.xml) that re-run the same case here or in OpenSim.
+
+    started: ``time.perf_counter()`` when the command started (the CLI passes its own start, so that the reported
+    wall time includes imports and the model build); default now.
+    """
+    from .result_set import check_output_dir, staged_result_set
+
+    t_start = time_module.perf_counter() if started is None else started
+    check_output_dir(opts.out, overwrite=opts.overwrite)
+    check_inputs(opts)
     if opts.replay.connect:  # fail before the run, not after it
         from .record.rerun_log import check_viewer
 
         check_viewer(opts.replay.connect)
+    if opts.replay.spawn:  # no viewer executable or no display: refuse now
+        from .record.rerun_log import check_spawn
+
+        check_spawn()
+    with staged_result_set(opts.out, overwrite=opts.overwrite) as out:
+        summary, viewer_error = _simulate_into(opts, out, t_start)
+    print_msk(stream, summary)
+    if "liner_peak_pressure_mpa" in summary:
+        print_liner(stream, summary)
+    if "cartilage_peak_pressure_mpa" in summary:
+        print_cartilage(stream, summary)
+    stream.write(f"\nwrote results to {opts.out}/ in {summary['wall_seconds']:.1f} s\n")
+    if viewer_error is not None:
+        raise viewer_error
+    return summary
+
+
+def _simulate_into(opts: SimulateOptions, out: Path, t_start: float):
+    from .io.convert import write_opensim_motion
+    from .pipeline import simulate
+    from .record.plots import plot_hip_force
+    from .record.sinks import ReplayWriteError
+    from .record.tables import write_csv, write_sto, write_summary_json
+
+    clock = time_module.perf_counter
+    stages = {"start_up": clock() - t_start}  # [s] imports and checks before the work
+    viewer_error = None
+    t0 = clock()
     model = build_run_model(opts)
-    motion = load_motion(opts, model)
+    stages["model"] = clock() - t0
+    t0 = clock()
+    motion, grf_entries = load_motion(opts, model)
+    stages["motion"] = clock() - t0
+    t0 = clock()
+    with_grf = bool(motion.ground_reactions)
+    write_opensim_motion(motion, out / MOTION_FILE, grf_path=out / GRF_FILE if with_grf else None,
+                         external_loads_path=out / EXTERNAL_LOADS_FILE if with_grf else None, precision=17)
+    t_files = clock() - t0
     progress = TqdmProgress("static optimisation", enabled=not opts.quiet)
-    result = simulate(motion, model=model, side=opts.side, criterion=opts.criterion, progress=progress)
+    t0 = clock()
+    result = simulate(motion, model=model, side=opts.side, criterion=opts.criterion,
+                      window=opts.window(motion.time), progress=progress)
+    stages["musculoskeletal"] = clock() - t0
     progress.close()
+    t0 = clock()
+    from .plausibility import check_residuals
+
     summary = msk_summary(result)
+    summary["notes"] = check_residuals(result, model, source=motion.source or motion.name)
     summary["source"] = motion.source or motion.name
+    summary.update(grf_entries)
     summary["model"] = _model_entry(model)
     time = result.time
     cycle = result.cycle_percent if result.cycle_percent is not None else cycle_percent(time)
@@ -217,9 +262,12 @@ def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout) -> dict:
     plot_hip_force(out / "hip_contact.png", cycle, 100.0 * hip.force_bergmann / result.body_weight,
                    frame_label="Bergmann/OrthoLoad", title=f"Hip contact force, {motion.name}, {opts.side}")
 
+    t_files += clock() - t0
     stage = None
     if opts.contact:
+        t0 = clock()
         stage = _contact(opts, model, result, out)
+        stages["contact"] = clock() - t0
         summary.update(stage.summary)
 
     if opts.replay.wanted:
@@ -229,21 +277,18 @@ def run_simulate(opts: SimulateOptions, *, stream: TextIO = sys.stdout) -> dict:
             write_replay(rrd, model, result, None if stage is None else stage.series,
                          None if stage is None else stage.surface, summary, spawn=opts.replay.spawn,
                          connect=opts.replay.connect)
+        except ReplayWriteError:  # the replay file could not be written: the result set is not complete
+            raise
         except MskError as exc:  # the viewer could not be reached: keep the files, report it, fail at the end
             viewer_error = exc
             summary["viewer_error"] = str(exc)
-        summary["replay_seconds"] = time_module.perf_counter() - t0
+        summary["replay_seconds"] = stages["replay"] = time_module.perf_counter() - t0
+    t0 = clock()
     summary["wall_seconds"] = time_module.perf_counter() - t_start
+    stages["files"] = t_files + (clock() - t0)
+    summary["stage_seconds"] = stages
     write_summary_json(out / "summary.json", summary)
-    print_msk(stream, summary)
-    if "liner_peak_pressure_mpa" in summary:
-        print_liner(stream, summary)
-    if "cartilage_peak_pressure_mpa" in summary:
-        print_cartilage(stream, summary)
-    stream.write(f"\nwrote results to {out}/ in {summary['wall_seconds']:.1f} s\n")
-    if viewer_error is not None:
-        raise viewer_error
-    return summary
+    return summary, viewer_error
 
 
 def _contact(opts: SimulateOptions, model, result, out: Path):
@@ -268,7 +313,8 @@ def _contact(opts: SimulateOptions, model, result, out: Path):
     write_sto(out / f"{cart.stem}.sto", time, cart.names, cart.values, name=cart.stem)
     plot_contact(out / f"{cart.stem}.png", cycle_percent(time), series.peak_pressure * 1e-6,
                  series.mean_pressure * 1e-6, series.contact_area / stage.bearing_area * 100.0,
-                 title="Cartilage contact (natural hip)", area_label="contact area [% of acetabular cartilage]")
+                 title="Cartilage contact (natural hip)", area_label="contact area [% of acetabular cartilage]",
+                 excluded=excluded_frames(series))
     write_csv(out / f"{hipstress.stem}.csv", time, hipstress.names, hipstress.values)
     return stage
 
@@ -285,8 +331,8 @@ def write_replay(path, model, result, series, contact, summary, *, spawn=False, 
     kw = dict(hip_force_inputs(result.hip, bodies))
     scalars = {
         "hip_force_bw/bergmann": 100.0 * result.hip.force_bergmann / result.body_weight,
-        "hip_force_bw/magnitude": result.hip.magnitude_bw,
-        "knee_force_bw/magnitude": result.knee.magnitude_bw,
+        "hip_force_bw/magnitude": result.hip.magnitude_pct_bw,
+        "knee_force_bw/magnitude": result.knee.magnitude_pct_bw,
         "residual/pelvis_force_n": np.linalg.norm(result.residual_force, axis=1),
         **reserve_scalars(result.muscle_solution),
     }

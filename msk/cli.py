@@ -9,11 +9,23 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 from pathlib import Path
 
 from .options import BUILTIN_NAMES
 
+_STARTED = time.perf_counter()  # the command's start: reported wall times include the imports that follow
+
 __all__ = ["main", "build_parser", "options_from_args"]
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("hipcontact")
+    except PackageNotFoundError:  # running from a source tree that is not installed
+        return "unknown (not installed)"
 
 
 def _positive(kind):
@@ -45,6 +57,7 @@ def _add_output_args(p: argparse.ArgumentParser, default_out: str) -> None:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="msk", description="Hip contact biomechanics: motion -> muscle forces -> "
                                 "hip contact force -> liner / cartilage pressure.")
+    p.add_argument("--version", action="version", version=f"msk (hipcontact) {_version()}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     s = sub.add_parser("simulate", help="run the whole chain on a built-in motion or OpenSim files",
@@ -52,13 +65,19 @@ def build_parser() -> argparse.ArgumentParser:
                        "contact -> replay. Give a built-in motion name or --kinematics (and --grf/--external-loads).")
     s.add_argument("motion", nargs="?", choices=BUILTIN_NAMES, help="built-in motion")
     s.add_argument("--kinematics", type=Path, help="OpenSim coordinates .mot/.sto")
-    s.add_argument("--grf", type=Path, help="OpenSim ground-reaction .mot")
+    s.add_argument("--grf", type=Path,
+                   help="OpenSim ground-reaction .mot (without it the ground reactions are predicted from the "
+                        "kinematics: whole-body dynamics shared over the feet in contact)")
     s.add_argument("--external-loads", type=Path, help="OpenSim ExternalLoads .xml naming the --grf columns")
     s.add_argument("--in-degrees", choices=("auto", "yes", "no"), default="auto",
                    help="override the file's inDegrees header (auto: header, checked against joint ranges)")
     s.add_argument("--ignore-unknown-coordinates", action="store_true",
                    help="drop --kinematics columns that are no coordinate of the model (default: refuse them)")
     s.add_argument("--time-range", type=float, nargs=2, metavar=("START", "END"), help="crop the files [s]")
+    s.add_argument("--start", type=float, default=None,
+                   help="analysis start time [s] (OpenSim's initial time; default the motion's first frame)")
+    s.add_argument("--end", type=float, default=None,
+                   help="analysis end time [s] (OpenSim's final time; default the motion's last frame)")
     s.add_argument("--side", choices=("r", "l"), default="r", help="studied hip (r)")
     s.add_argument("--frames", type=_positive(int), default=201, help="frames per built-in motion (201)")
     s.add_argument("--mass", type=_positive(float), default=None,
@@ -67,6 +86,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="subject height [m] (scales lengths; needs --mass)")
     s.add_argument("--myoleg-paths", action="store_true",
                    help="use MyoLeg's own muscle paths (without the restored Rajagopal hip wrap surfaces)")
+    s.add_argument("--no-upper-body", dest="upper_body", action="store_false",
+                   help="the legs-only model (MyoLeg's torso welded to the pelvis, no arms), as before the lumbar "
+                        "joint and arms were added: reproduces earlier results")
     s.add_argument("--rajagopal-glmax", action="store_true",
                    help="keep Rajagopal 2016's gluteus maximus tendon slack lengths (default: Lai et al. 2017's "
                         "longer ones, for deep hip flexion)")
@@ -93,6 +115,13 @@ def build_parser() -> argparse.ArgumentParser:
     ln.add_argument("--forces", type=Path, required=True, help=".sto/.mot/.csv with time and force columns")
     ln.add_argument("--columns", nargs=3, metavar=("FX", "FY", "FZ"), default=None,
                     help="force column names (default: the first three columns after time)")
+    ln.add_argument("--joint", default=None, metavar="JOINT",
+                    help="an OpenSim JointReaction output: the joint whose reaction to take (e.g. hip_r)")
+    ln.add_argument("--joint-on", default=None, metavar="BODY",
+                    help="with --joint: the body the reaction acts on (the child, e.g. femur_r: the force on the "
+                         "femoral head)")
+    ln.add_argument("--joint-frame", default=None, metavar="FRAME",
+                    help="with --joint: the frame its components are expressed in (must be pelvis for the liner)")
     ln.add_argument("--frame", choices=("pelvis", "liner"), default="pelvis",
                     help="frame the forces are expressed in (pelvis: OpenSim pelvis axes, x ant, y sup, z right)")
     ln.add_argument("--body-weight", type=_positive(float), default=None,
@@ -130,8 +159,10 @@ def options_from_args(args: argparse.Namespace):
             motion=args.motion, kinematics=args.kinematics, grf=args.grf, external_loads=args.external_loads,
             in_degrees={"auto": None, "yes": True, "no": False}[args.in_degrees],
             ignore_unknown_coordinates=args.ignore_unknown_coordinates,
-            time_range=None if args.time_range is None else tuple(args.time_range), side=args.side,
+            time_range=None if args.time_range is None else tuple(args.time_range), start=args.start,
+            end=args.end, side=args.side,
             frames=args.frames, mass=args.mass, height=args.height, myoleg_paths=args.myoleg_paths,
+            upper_body=args.upper_body,
             rajagopal_glmax=args.rajagopal_glmax, criterion=args.criterion.replace("-", "_"), hip=args.hip,
             contact=args.liner, liner=_liner_options(args),
             natural=o.NaturalHipOptions(femoral_head_radius_mm=args.femoral_head_radius_mm, ce_deg=args.ce_deg),
@@ -139,29 +170,58 @@ def options_from_args(args: argparse.Namespace):
             replay=o.ReplayOptions(write=args.replay, spawn=args.spawn, connect=args.connect), quiet=args.quiet)
     if args.command == "liner":
         return o.LinerRunOptions(forces=args.forces, columns=None if args.columns is None else tuple(args.columns),
+                                 joint=args.joint, joint_on=args.joint_on, joint_frame=args.joint_frame,
                                  frame=args.frame, body_weight=args.body_weight, side=args.side,
                                  liner=_liner_options(args), out=args.out, overwrite=args.overwrite, quiet=args.quiet)
     return o.HipstressOptions(force=args.force, inclination_deg=args.inclination_deg, ce_deg=args.ce_deg,
                               head_radius_mm=args.head_radius_mm, mass=args.mass)
 
 
-def main(argv: list[str] | None = None) -> int:
-    from contact.errors import ContactError
+def _left_behind(opts) -> str:
+    """What an interrupted run left in its output folder (the result set is renamed into place only when whole)."""
+    out = getattr(opts, "out", None)
+    if out is None:
+        return "nothing was written"
+    if Path(out).is_dir() and any(Path(out).iterdir()):
+        return f"{out} holds the previous results, untouched"
+    return f"no results were written to {out}"
 
-    from .errors import MskError
+
+def main(argv: list[str] | None = None) -> int:
+    import warnings
 
     parser = build_parser()
     args = parser.parse_args(argv)
+
+    def one_line(message, category, filename, lineno, line=None):
+        return f"msk {args.command}: warning: {message}\n"
+
+    previous = warnings.formatwarning
+    warnings.formatwarning = one_line  # notes on the input are messages for the user, not code locations
+    try:
+        return _run(args)
+    except KeyboardInterrupt:  # Ctrl-C while starting up (imports, checks): nothing was written yet
+        print(f"msk {args.command}: interrupted while starting; nothing was written", file=sys.stderr)
+        return 130
+    finally:
+        warnings.formatwarning = previous
+
+
+def _run(args: argparse.Namespace) -> int:
+    from .errors import MskError
+
     try:
         opts = options_from_args(args)
     except MskError as exc:
         print(f"msk {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    from contact.errors import ContactError
+
     from . import app
 
     try:
         if args.command == "simulate":
-            app.run_simulate(opts, stream=sys.stdout)
+            app.run_simulate(opts, stream=sys.stdout, started=_STARTED)
         elif args.command == "liner":
             app.run_liner(opts, stream=sys.stdout)
         elif args.command == "hipstress":
@@ -169,8 +229,13 @@ def main(argv: list[str] | None = None) -> int:
     except (MskError, ContactError) as exc:
         print(f"msk {args.command}: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:  # a full disk, a file-size limit, a folder made read-only during the run
+        where = f" ({exc.filename})" if getattr(exc, "filename", None) else ""
+        print(f"msk {args.command}: error: could not write the results{where}: {exc.strerror or exc}; "
+              f"{_left_behind(opts)}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
-        print(f"msk {args.command}: interrupted; no partial result files were left", file=sys.stderr)
+        print(f"msk {args.command}: interrupted; {_left_behind(opts)}", file=sys.stderr)
         return 130
     return 0
 

@@ -18,7 +18,7 @@ __all__ = ["OptionError", "LinerOptions", "NaturalHipOptions", "ReplayOptions", 
 
 SIDES = ("r", "l")
 CRITERIA = ("activation", "min_hip_force")
-BUILTIN_NAMES = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
+BUILTIN_NAMES = ("gait", "gait-synthetic", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
 
 
 class OptionError(MskError, ValueError):
@@ -101,7 +101,18 @@ class ReplayOptions:
 class SimulateOptions:
     """``msk simulate``: a built-in ``motion`` or OpenSim files (``kinematics``, optional ``grf`` +
     ``external_loads``), the model (subject ``mass``/``height``, path options), the studied ``side``, the SO
-    ``criterion``, the contact model (``hip`` 'tha' or 'natural', ``contact`` off skips it) and the outputs."""
+    ``criterion``, the contact model (``hip`` 'tha' or 'natural', ``contact`` off skips it) and the outputs.
+
+    time_range crops the files on reading; start / end [s] are OpenSim's initial and final time: the analysis
+    window (the kinematics are still differentiated over the whole file; peaks come from inside the window).
+    """
+
+    def window(self, motion_time) -> tuple[float, float] | None:
+        """The analysis window [s] on a motion's time axis (None: the whole motion)."""
+        if self.start is None and self.end is None:
+            return None
+        return (float(motion_time[0]) if self.start is None else self.start,
+                float(motion_time[-1]) if self.end is None else self.end)
 
     motion: str | None = None
     kinematics: Path | None = None
@@ -110,12 +121,15 @@ class SimulateOptions:
     in_degrees: bool | None = None
     ignore_unknown_coordinates: bool = False
     time_range: tuple[float, float] | None = None
+    start: float | None = None
+    end: float | None = None
     side: str = "r"
     frames: int = 201
     mass: float | None = None
     height: float | None = None
     myoleg_paths: bool = False
     rajagopal_glmax: bool = False
+    upper_body: bool = True
     criterion: str = "activation"
     hip: str = "tha"
     contact: bool = True
@@ -149,6 +163,12 @@ class SimulateOptions:
             _finite_in("subject height [m]", self.height, 1.0, 2.3)
             if self.mass is None:
                 raise OptionError("--height needs --mass (scaling by height alone would change the mass)")
+        for name in ("start", "end"):
+            v = getattr(self, name)
+            if v is not None and not (isinstance(v, int | float) and math.isfinite(v)):
+                raise OptionError(f"--{name} must be a finite time [s], got {v!r}")
+        if self.start is not None and self.end is not None and not self.start < self.end:
+            raise OptionError(f"--start {self.start:g} s must come before --end {self.end:g} s")
         if self.time_range is not None:
             start, end = self.time_range
             if not (math.isfinite(start) and math.isfinite(end) and start < end):
@@ -157,11 +177,15 @@ class SimulateOptions:
 
 @dataclass(frozen=True)
 class LinerRunOptions:
-    """``msk liner``: a force history file (``columns``: three names or None), the frame the forces are expressed
+    """``msk liner``: a force history file (``columns``: three names or None; or, for an OpenSim JointReaction
+    output, ``joint`` with ``joint_on`` / ``joint_frame`` when it has several), the frame the forces are expressed
     in ('pelvis' or 'liner'), ``body_weight`` [N] when the file holds %BW, the side and the bearing."""
 
     forces: Path
     columns: tuple[str, str, str] | None = None
+    joint: str | None = None
+    joint_on: str | None = None
+    joint_frame: str | None = None
     frame: str = "pelvis"
     body_weight: float | None = None
     side: str = "r"
@@ -173,6 +197,10 @@ class LinerRunOptions:
     def __post_init__(self) -> None:
         if self.frame not in ("pelvis", "liner"):
             raise OptionError(f"force frame must be 'pelvis' or 'liner', got {self.frame!r}")
+        if self.joint is not None and self.columns is not None:
+            raise OptionError("give either --columns or --joint, not both")
+        if self.joint is None and (self.joint_on is not None or self.joint_frame is not None):
+            raise OptionError("--joint-on / --joint-frame choose among a --joint's columns: give --joint too")
         if self.side not in SIDES:
             raise OptionError(f"side must be one of {SIDES}, got {self.side!r}")
         if self.body_weight is not None:

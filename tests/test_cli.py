@@ -8,9 +8,10 @@ import json
 import numpy as np
 import pytest
 
-from msk.app import read_force_history
+from contact import SolveStatus
 from msk.cli import main
 from msk.errors import MotionFormatError
+from msk.io.force_history import read_force_history
 from msk.record.readback import read_replay
 from msk.record.tables import read_csv
 
@@ -80,7 +81,7 @@ def trial_run(tmp_path_factory, reference_dir):
     args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "0.6", "1.0", "--out", str(out), "--quiet", *SMALL_LINER]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 0
     return out
 
@@ -88,6 +89,11 @@ def trial_run(tmp_path_factory, reference_dir):
 def test_main_job_files_agree_with_each_other(trial_run):
     out = trial_run
     summary = json.loads((out / "summary.json").read_text())
+    # the shared trial needs ~130 N of pelvis residual force with the generic model: said, not silent
+    assert any("pelvis residual force" in n for n in summary["notes"])
+    residual = read_csv(out / "hip_contact.csv")
+    cols = [residual.names.index(f"pelvis_residual_f{a}") for a in "xyz"]
+    assert np.linalg.norm(residual.values[:, cols], axis=1).max() > 0.05 * summary["body_weight_n"]
     for key in ("body_weight_n", "n_frames", "hip_contact_peak_bw", "hip_contact_peak_time_s", "knee_contact_peak_bw",
                 "max_reserve_nm", "max_pelvis_residual_n", "so_seconds_per_frame", "liner_peak_pressure_mpa",
                 "liner_peak_time_s", "liner_contact_area_pct_at_peak", "liner_edge_loading_frames",
@@ -97,7 +103,7 @@ def test_main_job_files_agree_with_each_other(trial_run):
     hip = read_csv(out / "hip_contact.csv")
     mag = hip.values[:, hip.names.index("hip_r_force_magnitude")]
     assert hip.time.size == summary["n_frames"]
-    assert summary["hip_contact_peak_bw"] == pytest.approx(100 * mag.max() / summary["body_weight_n"], rel=1e-12)
+    assert summary["hip_contact_peak_bw"] == pytest.approx(mag.max() / summary["body_weight_n"], rel=1e-12)
     # the three frames hold the same vector: equal magnitudes
     for frame in ("in_pelvis", "in_femur", "in_bergmann"):
         cols = [hip.names.index(f"hip_r_on_femur_{frame}_f{a}") for a in "xyz"]
@@ -142,11 +148,42 @@ def test_interrupted_run_leaves_no_partial_files(tmp_path, monkeypatch, referenc
     args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "0.6", "0.7", "--out", str(out), "--quiet", *SMALL_LINER]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 130
-    names = sorted(p.name for p in out.iterdir())
-    assert "replay.rrd" not in names and "summary.json" not in names
-    assert not [n for n in names if "part" in n], names
+    assert not out.exists(), "an interrupted first run leaves no result folder"
+    assert not list(tmp_path.iterdir()), f"hidden parts left behind: {list(tmp_path.iterdir())}"
+
+
+def test_interrupted_overwrite_keeps_the_previous_result_set(tmp_path, monkeypatch, reference_dir, capsys):
+    """A finished run, then an --overwrite run killed in its replay stage: the folder holds exactly the first run's
+    files, byte for byte; a finished --overwrite --no-liner --no-replay run then replaces the set as a whole."""
+    import msk.record as record
+
+    r = reference_dir / "subject01_walk"
+    out = tmp_path / "out"
+    args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
+            "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
+            "--time-range", "0.6", "0.7", "--out", str(out), "--quiet", *SMALL_LINER]
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
+        assert main(args) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert {"summary.json", "liner_contact.csv", "replay.rrd", "motion.mot"} <= set(before)
+
+    def interrupted(*a, **k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(record, "record_replay", interrupted)
+    capsys.readouterr()
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
+        assert main([*args, "--overwrite", "--criterion", "min-hip-force"]) == 130
+    assert "holds the previous results, untouched" in capsys.readouterr().err
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
+    monkeypatch.undo()
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
+        assert main([*args, "--overwrite", "--no-liner", "--no-replay"]) == 0
+    names = {p.name for p in out.iterdir()}
+    assert "summary.json" in names and not names & {"liner_contact.csv", "replay.rrd"}
 
 
 def test_natural_hip_run_reports_cartilage_and_analytic_model(tmp_path, reference_dir):
@@ -155,17 +192,17 @@ def test_natural_hip_run_reports_cartilage_and_analytic_model(tmp_path, referenc
     args = ["simulate", "--kinematics", str(r / "subject01_walk1_rajagopal_generic_ik.mot"),
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "1.2", "1.35", "--out", str(out), "--quiet", "--hip", "natural", "--no-replay"]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 0
     summary = json.loads((out / "summary.json").read_text())
     table = read_csv(out / "cartilage_contact.csv")
     peak = table.values[:, table.names.index("peak_pressure_mpa")]
     status = table.values[:, table.names.index("status")]
-    ok = status == 0
+    ok = status == SolveStatus.CONVERGED
     assert ok.sum() >= 0.75 * ok.size  # late stance loads the anterior rim: a few frames may find no equilibrium
     # the summary's peak is over the converged frames; the failed ones are listed, as the table marks them
     assert summary["cartilage_peak_pressure_mpa"] == pytest.approx(peak[ok].max(), rel=1e-12)
-    assert summary["cartilage_failed_frames"] == [int(i) for i in np.flatnonzero(status == 2)]
+    assert summary["cartilage_failed_frames"] == [int(i) for i in np.flatnonzero(status == SolveStatus.FAILED)]
     assert 0 < summary["cartilage_contact_area_ratio_pct_at_peak"] <= 100
     # the cartilage carried the hip force: |solved load| == |hip force| frame by frame (converged frames)
     hip = read_csv(out / "hip_contact.csv")
@@ -183,7 +220,7 @@ def test_unreachable_viewer_fails_clearly_before_the_run(tmp_path, reference_dir
             "--time-range", "0.6", "0.65", "--out", str(out), "--quiet", *SMALL_LINER, "--connect", "127.0.0.1:9"]
     assert main(args) == 2
     assert "no rerun viewer is listening at 127.0.0.1:9" in capsys.readouterr().err
-    assert not any(out.iterdir())
+    assert not out.exists()
 
 
 def test_model_options_reach_the_model_and_the_summary(tmp_path, reference_dir):
@@ -193,8 +230,62 @@ def test_model_options_reach_the_model_and_the_summary(tmp_path, reference_dir):
             "--grf", str(r / "subject01_walk1_grf.mot"), "--external-loads", str(r / "subject01_walk1_grf.xml"),
             "--time-range", "0.6", "0.65", "--out", str(out), "--quiet", "--no-liner", "--no-replay",
             "--rajagopal-glmax", "--myoleg-paths"]
-    with pytest.warns(UserWarning, match="dropped"):
+    with pytest.warns(UserWarning, match="dropped|pelvis residual"):
         assert main(args) == 0
     model = json.loads((out / "summary.json").read_text())["model"]
     assert model["hip_wraps"] is False and model["lai2017_glmax_tendons"] is False
     assert model["mass_kg"] is None
+
+
+def test_liner_on_an_opensim_joint_reaction_file_chooses_the_joint_never_silently(tmp_path, capsys, reference_dir):
+    """OpenSim's JointReaction output: no --joint lists the joints; --joint hip_r finds the hip's columns, which this
+    file expresses in the femur frame, so the liner (which needs the pelvis frame) says so instead of guessing."""
+    jr = reference_dir / "subject01_walk" / "opensim_gait2392_JointReaction_ReactionLoads.sto"
+    out = tmp_path / "out"
+    assert main(["liner", "--forces", str(jr), "--out", str(out), "--quiet", *SMALL_LINER]) == 2
+    err = capsys.readouterr().err
+    assert "hip_r" in err and "joint" in err
+    assert main(["liner", "--forces", str(jr), "--joint", "hip_r", "--joint-on", "femur_r", "--out", str(out),
+                 "--quiet", *SMALL_LINER]) == 2
+    err = capsys.readouterr().err
+    assert "pelvis frame" in err and "femur_r" in err
+    assert not out.exists()
+
+
+def _rerun_from_written_files(out, tmp_path, name):
+    """Run msk simulate again on the OpenSim files a run wrote; returns the new folder."""
+    again = tmp_path / name
+    args = ["simulate", "--kinematics", str(out / "motion.mot"), "--out", str(again), "--quiet", "--no-liner",
+            "--no-replay"]
+    if (out / "grf.mot").exists():
+        args += ["--grf", str(out / "grf.mot"), "--external-loads", str(out / "external_loads.xml")]
+    assert main(args) == 0
+    return again
+
+
+def _hip_columns(folder):
+    table = read_csv(folder / "hip_contact.csv")
+    keep = [i for i, n in enumerate(table.names) if n.startswith(("hip_", "knee_"))]
+    return table.time, table.values[:, keep]
+
+
+def test_a_measured_trial_re_runs_from_the_files_it_wrote(trial_run, tmp_path):
+    """motion.mot (degrees) + grf.mot + external_loads.xml give the same hip and knee loads to float precision:
+    they hold the filtered, resampled motion, and say so in their header, so nothing is filtered twice."""
+    with pytest.warns(UserWarning, match="pelvis residual"):  # the same residuals, said again
+        again = _rerun_from_written_files(trial_run, tmp_path, "again")
+    t0, v0 = _hip_columns(trial_run)
+    t1, v1 = _hip_columns(again)
+    np.testing.assert_allclose(t1, t0, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(v1, v0, rtol=1e-8, atol=1e-6)
+
+
+def test_a_builtin_motion_re_runs_from_the_files_it_wrote(tmp_path):
+    out = tmp_path / "stance"
+    assert main(["simulate", "one-leg-stance", "--frames", "21", "--out", str(out), "--quiet", "--no-liner",
+                 "--no-replay"]) == 0
+    again = _rerun_from_written_files(out, tmp_path, "again")
+    t0, v0 = _hip_columns(out)
+    t1, v1 = _hip_columns(again)
+    np.testing.assert_allclose(t1, t0, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(v1, v0, rtol=1e-8, atol=1e-6)

@@ -24,14 +24,22 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from ..errors import MotionFormatError
+from ..model.upper_body import UPPER_BODY_COORDINATES, UPPER_BODY_RANGES, WELDED_WRIST_COORDINATES
 from ..motion import WORLD_FROM_OPENSIM, GroundReaction, Motion
 from ..signal import GRF_CUTOFF_HZ, KINEMATICS_CUTOFF_HZ, lowpass, sample_rate_hz
-from .external_loads import ExternalForceSpec, ExternalLoadsSpec, read_external_loads, write_external_loads
-from .opensim import OpenSimTable, read_opensim_table, write_opensim_table
+from .external_loads import (
+    ExternalForceSpec,
+    ExternalLoadsSpec,
+    identifier_columns,
+    read_external_loads,
+    write_external_loads,
+)
+from .opensim import MotionWarning, OpenSimTable, read_opensim_table, write_opensim_table
 
 __all__ = [
     "MotionWarning",
     "MYOLEG_COORDINATES",
+    "WHOLE_BODY_COORDINATES",
     "MYOLEG_BODIES",
     "PELVIS_COORDINATES",
     "MYOLEG_RANGES",
@@ -52,15 +60,21 @@ MYOLEG_COORDINATES = tuple(f"{c}_{s}" for s in _SIDES for c in (
 #: MyoLeg bodies that an ExternalForce may be applied to.
 MYOLEG_BODIES = ("pelvis", "torso", *(f"{b}_{s}" for s in _SIDES
                                       for b in ("femur", "tibia", "patella", "talus", "calcn", "toes")))
-#: MyoLeg joint ranges [rad] (myo-sim 0.2.4 ``myolegs`` joint ``range``, equal to Rajagopal2016's coordinate ranges).
-MYOLEG_RANGES = MappingProxyType({f"{c}_{s}": (math.radians(lo), math.radians(hi)) for s in _SIDES for c, (lo, hi) in {
+#: MyoLeg joint ranges [rad] (myo-sim 0.2.4 ``myolegs`` joint ``range``, equal to Rajagopal2016's coordinate ranges),
+#: and those of the upper body the model adds (:data:`msk.model.upper_body.UPPER_BODY_RANGES`, Rajagopal2016's).
+MYOLEG_RANGES = MappingProxyType({**{f"{c}_{s}": (math.radians(lo), math.radians(hi)) for s in _SIDES
+                                     for c, (lo, hi) in {
     "hip_flexion": (-30, 120), "hip_adduction": (-50, 30), "hip_rotation": (-40, 40), "knee_angle": (0, 120),
-    "ankle_angle": (-40, 30), "subtalar_angle": (-20, 20), "mtp_angle": (-30, 30)}.items()})
+    "ankle_angle": (-40, 30), "subtalar_angle": (-20, 20), "mtp_angle": (-30, 30)}.items()}, **UPPER_BODY_RANGES})
+#: The whole-body model's coordinates (``build_model(upper_body=True)``): pass ``model.coordinate_names`` as
+#: ``model_coordinates`` to keep a trial's lumbar and arm columns (the default, the legs', drops them).
+WHOLE_BODY_COORDINATES = MYOLEG_COORDINATES + UPPER_BODY_COORDINATES
 #: How far [rad] data may leave a model range before import refuses them (IK results overshoot a little).
 RANGE_MARGIN_RAD = math.radians(10.0)
 PELVIS_COORDINATES = ("pelvis_tilt", "pelvis_list", "pelvis_rotation", "pelvis_tx", "pelvis_ty", "pelvis_tz")
 #: Coordinates of the OpenSim model family MyoLeg comes from (Rajagopal 2016, Lai-Uhlrich 2023, Gait2392) that
-#: MyoLeg has no joint for (rigid torso, no arms, patella driven by the knee): dropped with a warning. Any other
+#: MyoLeg has no joint for (rigid torso, no arms, patella driven by the knee): dropped with a warning unless they are
+#: among ``model_coordinates`` (the whole-body model has the lumbar and arm ones; never the wrists). Any other
 #: column is an unknown coordinate (a typo or another model's) and refused unless ``unknown_coordinates="drop"``.
 KNOWN_ABSENT_COORDINATES = frozenset(
     ["lumbar_extension", "lumbar_bending", "lumbar_rotation"]
@@ -71,10 +85,6 @@ KNOWN_ABSENT_COORDINATES = frozenset(
 #: |angle| above this [rad] is no human joint angle: the file is in degrees (or corrupt).
 _MAX_ANGLE_RAD = 3.5
 _UNBOUNDED = ("pelvis_rotation",)  # heading: any value is possible when the subject turns
-
-
-class MotionWarning(UserWarning):
-    """A motion file was imported with columns dropped or model coordinates missing (listed in the message)."""
 
 
 def _is_translation(label: str) -> bool:
@@ -137,23 +147,66 @@ def _angles_to_rad(table: OpenSimTable, in_degrees: bool | None, check: list[str
             msg = (f"value {raw!r} read as radians (per {src}) is beyond any joint's range (|q| > {_MAX_ANGLE_RAD} "
                    "rad): the file looks like degrees; pass in_degrees=True (CLI: --in-degrees) if it is")
         raise MotionFormatError(msg, path=table.path, line=table.line_of_row(k), column=label)
+    if degrees:
+        _refuse_radians_read_as_degrees(table, data, check)
     return data, degrees
+
+
+#: [deg] a moving knee or hip turns through more than this; a file whose every angle stays within it while the knee
+#: moves at all is radians declared as degrees
+_RADIAN_LIKE_DEG = 3.5
+_MOVING_JOINTS = ("knee_angle_r", "knee_angle_l", "hip_flexion_r", "hip_flexion_l")
+
+
+def _refuse_radians_read_as_degrees(table: OpenSimTable, data_rad: np.ndarray, check: list[str]) -> None:
+    """The other direction of the range check: a degrees file of a real movement has knee or hip angles beyond
+    3.5 deg somewhere; if every angle stays within +-3.5 while the knee or hip still moves by more than 0.5 of
+    them (a movement, not a held pose), the numbers are radians and the header is wrong."""
+    raw = np.asarray(table.data, dtype=np.float64)
+    angles = [c for c in check if not _is_translation(c) and c not in _UNBOUNDED]
+    moving = [c for c in _MOVING_JOINTS if c in angles]
+    if not angles or not moving:
+        return
+    cols = [table.labels.index(c) for c in angles]
+    largest = float(np.abs(raw[:, cols]).max())
+    travel = max(float(np.ptp(raw[:, table.labels.index(c)])) for c in moving)
+    if largest <= _RADIAN_LIKE_DEG and travel > 0.5:
+        raise MotionFormatError(
+            f"the file says its angles are in degrees, but every joint angle stays within +-{largest:.3g} while the "
+            f"knee/hip moves through {travel:.3g}: these are radians (a walking knee bends ~60 deg); pass "
+            "in_degrees=False (CLI: --in-degrees no) or fix the inDegrees header", path=table.path)
 
 
 def _plain_labels(table: OpenSimTable) -> OpenSimTable:
     """OpenSim 4 state tables label columns ``/jointset/hip_r/hip_flexion_r/value``: keep the ``value`` columns
-    under their coordinate names, drop ``speed`` and other state variables."""
+    under their coordinate names (``hip_flexion_r``). Coordinate speeds (``.../speed``) and every other state path
+    (muscle ``/forceset/soleus_r/activation``, fibre lengths ...) are ignored, each kind said once in a
+    :class:`MotionWarning`. Labels without a leading ``/`` are kept as they are."""
     if not any(s.startswith("/") for s in table.labels):
         return table
-    keep, names = [], []
+    keep, names, speeds, others = [], [], [], []
     for j, s in enumerate(table.labels):
         parts = s.strip("/").split("/")
         if not s.startswith("/"):
             keep.append(j)
             names.append(s)
-        elif len(parts) >= 2 and parts[-1] == "value":
+        elif len(parts) >= 3 and parts[-1] == "value":  # /jointset/<joint>/<coordinate>/value
             keep.append(j)
             names.append(parts[-2])
+        elif len(parts) >= 3 and parts[-1] == "speed":
+            speeds.append(s)
+        else:
+            others.append(s)
+    notes = []
+    if speeds:
+        notes.append(f"ignored {len(speeds)} coordinate speed column(s) (.../speed; velocities are computed from the "
+                     f"coordinates), e.g. {speeds[0]}")
+    if others:
+        shown = ", ".join(others[:5]) + (f" ... ({len(others) - 5} more)" if len(others) > 5 else "")
+        notes.append(f"ignored {len(others)} state column(s) that are not coordinate values: {shown}")
+    if notes:
+        warnings.warn(f"{table.path or 'kinematics'}: OpenSim 4 state labels read as coordinate names "
+                      f"(/jointset/<joint>/<coordinate>/value); " + "; ".join(notes), MotionWarning, stacklevel=4)
     return OpenSimTable(table.time, tuple(names), table.data[:, keep], table.in_degrees, table.header, table.name,
                         table.comments, table.path, table.first_data_line)
 
@@ -178,15 +231,26 @@ def _check_ranges(table: OpenSimTable, data: np.ndarray, labels: list[str], rang
             "(coordinate_ranges=None skips this check)", path=table.path, line=table.line_of_row(k), column=label)
 
 
-def _xyz(table: OpenSimTable, cols, spec: ExternalForceSpec, kind: str, xml: str | None) -> np.ndarray:
-    missing = [c for c in cols if not table.has(c)]
-    if missing:
-        ident = {"force": spec.force_identifier, "point": spec.point_identifier,
-                 "torque": spec.torque_identifier}[kind]
+def _xyz(table: OpenSimTable, spec: ExternalForceSpec, kind: str, xml: str | None) -> np.ndarray:
+    """The (n, 3) columns of one identifier, found by OpenSim's prefix rule (:func:`identifier_columns`)."""
+    ident = {"force": spec.force_identifier, "point": spec.point_identifier, "torque": spec.torque_identifier}[kind]
+    found = identifier_columns(("time", *table.labels), ident)
+    data_file = table.path or "the GRF table"
+    if len(found) != 3 or "time" in found:
+        if not found:
+            detail = f"no column starts with it; columns are: {', '.join(table.labels)}"
+        else:
+            detail = f"the column(s) starting with it are {list(found)}"
         raise MotionFormatError(
-            f"ExternalForce {spec.name!r} names {kind}_identifier {ident!r}, but {table.path or 'the GRF table'} "
-            f"has no column(s) {missing}; available columns: {', '.join(table.labels)}", path=xml)
-    return np.column_stack([table.column(c) for c in cols])
+            f"ExternalForce {spec.name!r}: {kind}_identifier {ident!r} must match exactly three columns of "
+            f"{data_file} (x, y, z: every label that starts with the identifier, OpenSim's rule), but {detail}",
+            path=xml)
+    rest = [c[len(ident):].lower() for c in found]
+    if not all(r.endswith(a) for r, a in zip(rest, "xyz")):
+        warnings.warn(f"{xml}: ExternalForce {spec.name!r}: {kind}_identifier {ident!r} matches {list(found)} in "
+                      f"{data_file}; taken as x, y, z in that (file) order, as OpenSim does", MotionWarning,
+                      stacklevel=5)
+    return np.column_stack([table.column(c) for c in found])
 
 
 def _combine(parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]]):
@@ -207,16 +271,25 @@ def _ground_reactions(grf: OpenSimTable, spec: ExternalLoadsSpec, bodies, cutoff
     xml = spec.path
     per_body: dict[str, list] = {}
     for f in spec.enabled_forces:
-        if f.applied_to_body not in bodies:
+        if f.applied_to_body not in bodies and f.applied_to_body != "ground":
             raise MotionFormatError(f"ExternalForce {f.name!r} is applied to unknown body {f.applied_to_body!r}; "
                                     f"valid bodies: {', '.join(bodies)}", path=xml)
+        zero = np.zeros((grf.n_rows, 3))
+        force = _xyz(grf, f, "force", xml) if f.force_identifier else zero
+        point = _xyz(grf, f, "point", xml) if f.point_identifier else zero
+        torque = _xyz(grf, f, "torque", xml) if f.torque_identifier else zero
+        if f.applied_to_body == "ground":  # its columns checked like any other (OpenSim would); it moves nothing
+            warnings.warn(f"{xml}: ExternalForce {f.name!r} is applied to 'ground', which does not move: skipped",
+                          MotionWarning, stacklevel=4)
+            continue
         for what, frame in (("force", f.force_expressed_in_body), ("point", f.point_expressed_in_body)):
             if frame != "ground":
                 raise MotionFormatError(f"ExternalForce {f.name!r}: {what}_expressed_in_body is {frame!r}; only "
                                         "'ground' is supported (express the data in ground first)", path=xml)
-        force = _xyz(grf, f.force_columns, f, "force", xml)
-        point = _xyz(grf, f.point_columns, f, "point", xml) if f.point_columns else np.zeros_like(force)
-        torque = _xyz(grf, f.torque_columns, f, "torque", xml) if f.torque_columns else np.zeros_like(force)
+        if f.force_identifier and not f.point_identifier:
+            raise MotionFormatError(f"ExternalForce {f.name!r} has a force but no <point_identifier>: OpenSim applies "
+                                    f"it at the origin of {f.applied_to_body!r}, which this importer cannot place "
+                                    "without the model; give the point of application's columns", path=xml)
         filt = _filter(grf, np.hstack([force, point, torque]), cutoff_hz, "ground reactions")
         per_body.setdefault(f.applied_to_body, []).append((filt[:, :3], filt[:, 3:6], filt[:, 6:]))
     return {b: _combine(parts) for b, parts in per_body.items()}
@@ -277,7 +350,8 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
     if dropped or absent:
         msg = []
         if dropped:
-            msg.append(f"dropped {len(dropped)} column(s) the model lacks: {', '.join(dropped)}")
+            msg.append(f"dropped {len(dropped)} column(s) the model lacks: {', '.join(dropped)}"
+                       + (" (the wrists are welded)" if set(dropped) & set(WELDED_WRIST_COORDINATES) else ""))
         if absent:
             msg.append(f"the file lacks {len(absent)} model coordinate(s), held at their defaults: {', '.join(absent)}")
         warnings.warn(f"{kinematics.path or 'kinematics'}: " + "; ".join(msg), MotionWarning, stacklevel=3)
@@ -300,6 +374,11 @@ def motion_from_opensim(kinematics: OpenSimTable, grf: OpenSimTable | None = Non
                   WORLD_FROM_OPENSIM @ os_rot, tuple(reactions), label, "; ".join(sources))
 
 
+#: header key of the files :func:`write_opensim_motion` writes: the motion in them is filtered and resampled
+#: already (OpenSim ignores unknown header keys).
+PROCESSED_KEY = "hipcontact_processed"
+
+
 def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str | os.PathLike[str] | None = None,
                         external_loads_path: str | os.PathLike[str] | None = None, *,
                         in_degrees: bool | None = None,
@@ -317,14 +396,27 @@ def load_opensim_motion(kinematics_path: str | os.PathLike[str], grf_path: str |
         Ground reactions are filtered at their own rate, then linearly resampled onto the kinematics' times; the
         motion is cropped to the span both cover, and to ``time_range`` = (t0, t1) [s] if given.
     grf_path: defaults to the ExternalLoads ``<datafile>`` (relative to the .xml) when only the .xml is given.
+        Each ExternalForce identifier selects the columns whose labels start with it, exactly three, x, y, z in file
+        order (OpenSim's rule, :func:`~msk.io.external_loads.identifier_columns`); a force applied to ``ground``
+        is checked, then skipped with a :class:`MotionWarning` (it moves nothing).
+    kinematics_path: OpenSim 4 state labels (``/jointset/hip_r/hip_flexion_r/value``) are read as coordinate names;
+        speeds and other state columns are ignored with a note. Header counts that disagree with the rows are
+        a note, not an error (see :func:`~msk.io.opensim.read_opensim_table`).
     model_coordinates: coordinates the model has. Columns of the model family that the model lacks
         (``KNOWN_ABSENT_COORDINATES``: lumbar, arm, patella-beta) are dropped; a :class:`MotionWarning` lists dropped
         and missing names once. Any other column raises :class:`MotionFormatError` naming it, unless
         ``unknown_coordinates="drop"``. model_bodies: valid ``applied_to_body`` names.
     coordinate_ranges: ``name -> (low, high)`` [rad]; data beyond a range by more than ``RANGE_MARGIN_RAD``
         raise :class:`MotionFormatError` (catches files of models with other sign conventions); ``None`` skips.
+    A file written by :func:`write_opensim_motion` (header ``hipcontact_processed=yes``) holds a motion that was
+    already filtered and resampled: the default filters are not applied again, so it re-runs to the same result.
     """
     kin = read_opensim_table(kinematics_path)
+    if kin.header.get(PROCESSED_KEY) == "yes":  # our own output: filtered and resampled already, read it as it is
+        if filter_kinematics_hz == KINEMATICS_CUTOFF_HZ:
+            filter_kinematics_hz = None
+        if filter_grf_hz == GRF_CUTOFF_HZ:
+            filter_grf_hz = None
     spec = read_external_loads(external_loads_path) if external_loads_path is not None else None
     if grf_path is None and spec is not None:
         if spec.datafile is None:
@@ -381,7 +473,7 @@ def write_opensim_motion(motion: Motion, kinematics_path: str | os.PathLike[str]
     at it (relative to the .xml's folder)."""
     kin, grf, specs = opensim_tables_from_motion(motion)
     comments = [f"Written by hipcontact from {motion.source or motion.name}. Units are S.I. units (second, meters, "
-                "Newtons, ...); angles are in degrees."]
+                "Newtons, ...); angles are in degrees.", f"{PROCESSED_KEY}=yes"]
     write_opensim_table(kinematics_path, kin.time, kin.labels, kin.data, name=kin.name, in_degrees=True,
                         comments=comments, precision=precision)
     if grf is None or grf_path is None:

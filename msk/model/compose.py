@@ -8,9 +8,11 @@ hip hinges of each femur (femur-frame axes, at the hip centre, zero displacement
 tibia (normal to its two dependent knee translations), dof armature removed (a simulation stabiliser, not
 anatomy) and constraints, springs and dampers disabled (``opt.disableflags``).
 
-Independent degrees of freedom (20 for MyoLeg): the free joint's six dofs (``root_tx, root_ty, root_tz``:
-world-frame translation of the ``Full Body`` origin; ``root_rx, root_ry, root_rz``: angular velocity in the
-``Full Body`` frame, MuJoCo's convention) followed by the 14 joint coordinates in :attr:`MskModel.coordinate_names`.
+Independent degrees of freedom (33 for the whole-body model, 20 for MyoLeg's legs-only one): the free joint's six
+dofs (``root_tx, root_ty, root_tz``: world-frame translation of the ``Full Body`` origin; ``root_rx, root_ry,
+root_rz``: angular velocity in the ``Full Body`` frame, MuJoCo's convention) followed by the joint coordinates in
+:attr:`MskModel.coordinate_names`: the legs' 14, then (``upper_body=True``, :mod:`msk.model.upper_body`) the 13 lumbar
+and arm coordinates, driven by ideal torque actuators in static optimisation (:attr:`MskModel.torque_coordinates`).
 """
 
 from __future__ import annotations
@@ -25,7 +27,7 @@ import mujoco
 import numpy as np
 
 from ..errors import UnknownCoordinateError, UnknownNameError
-from .frames import cup_axis_in_pelvis
+from .frames import BERGMANN_P1_IN_FEMUR_R, BERGMANN_P2_IN_FEMUR_R, cup_axis_in_pelvis, landmark_in_femur
 
 __all__ = ["load_myoleg_spec", "build_model", "model_from_xml", "default_model", "MskModel", "ImplantConfig",
            "KneeCoupling", "AnalysisIndex", "knee_coupling", "analysis_index", "subtree_mask", "ROOT_DOF_NAMES",
@@ -116,6 +118,15 @@ def _add_implant_sites(spec: mujoco.MjSpec, implant: ImplantConfig) -> None:
                         size=[implant.head_radius, 0, 0], type=mujoco.mjtGeom.mjGEOM_SPHERE, group=4)
 
 
+def _add_landmark_sites(spec: mujoco.MjSpec) -> None:
+    """Bergmann's shaft-midline landmarks P1/P2 on both femurs (:mod:`msk.model.frames`)."""
+    for side in SIDES:
+        femur = spec.body(f"femur_{side}")
+        for name, point in (("p1", BERGMANN_P1_IN_FEMUR_R), ("p2", BERGMANN_P2_IN_FEMUR_R)):
+            femur.add_site(name=f"bergmann_{name}_{side}", pos=landmark_in_femur(point, side), size=[0.004, 0, 0],
+                           type=mujoco.mjtGeom.mjGEOM_SPHERE, group=4)
+
+
 def _add_reaction_slides(spec: mujoco.MjSpec) -> None:
     for joint, body in SLIDE_JOINTS:
         b = spec.body(body)
@@ -193,15 +204,21 @@ def _knee_hinges_at_opensim_centre(spec: mujoco.MjSpec) -> None:
             joint.pos = centre * np.array([1.0, 1.0, mirror])
 
 
-def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool = False) -> mujoco.MjSpec:
+def _myoleg_spec(scale, implant: ImplantConfig, hip_wraps: bool, lai_glmax: bool = False,
+                 upper_body: bool = False) -> mujoco.MjSpec:
     spec = load_myoleg_spec()
     _knee_hinges_at_opensim_centre(spec)
+    if upper_body:  # before scaling, so the new bodies scale with the others
+        from .upper_body import add_upper_body
+
+        add_upper_body(spec)
     if hip_wraps:  # before scaling, so the wrap geometry scales with the bones
         from .wrapping import add_hip_wrap_surfaces
 
         add_hip_wrap_surfaces(spec)
     if lai_glmax:  # after the wraps (which pin MyoLeg's length ranges), before scaling (which scales them)
         _lengthen_glmax_tendons(spec)
+    _add_landmark_sites(spec)  # before scaling: landmarks scale with the bone
     if scale is not None:
         from .scaling import scale_spec
 
@@ -214,10 +231,10 @@ def _names(model: mujoco.MjModel, objtype: mujoco.mjtObj, count: int) -> tuple[s
     return tuple(mujoco.mj_id2name(model, objtype, i) or "" for i in range(count))
 
 
-def _rebuild(scale, implant, xml, hip_wraps=False, lai_glmax=False):
+def _rebuild(scale, implant, xml, hip_wraps=False, lai_glmax=False, upper_body=False):
     if xml is not None:
         return model_from_xml(xml)
-    return build_model(scale=scale, implant=implant, hip_wraps=hip_wraps, lai_glmax=lai_glmax)
+    return build_model(scale=scale, implant=implant, hip_wraps=hip_wraps, lai_glmax=lai_glmax, upper_body=upper_body)
 
 
 @dataclass(frozen=True, eq=False)
@@ -238,9 +255,17 @@ class MskModel:
     xml: str | None = None
     hip_wraps: bool = False
     lai_glmax: bool = False
+    upper_body: bool = False
 
     def __reduce__(self):
-        return (_rebuild, (self.scale, self.implant, self.xml, self.hip_wraps, self.lai_glmax))
+        return (_rebuild, (self.scale, self.implant, self.xml, self.hip_wraps, self.lai_glmax, self.upper_body))
+
+    @property
+    def torque_coordinates(self) -> tuple[str, ...]:
+        """Coordinates driven by ideal torque actuators, not muscles (the upper body's; empty without it)."""
+        from .upper_body import UPPER_BODY_COORDINATES
+
+        return tuple(c for c in self.coordinate_names if c in UPPER_BODY_COORDINATES) if self.upper_body else ()
 
     # ---------------------------------------------------------------- names
     def _id(self, objtype: mujoco.mjtObj, kind: str, name: str, model: mujoco.MjModel | None = None) -> int:
@@ -290,7 +315,7 @@ class MskModel:
     # ---------------------------------------------------------------- coupling
     @property
     def dof_names(self) -> tuple[str, ...]:
-        """Names of the independent dofs (20 for MyoLeg): the six root dofs then the coordinates."""
+        """Names of the independent dofs (33, or 20 legs-only): the six root dofs then the coordinates."""
         return ROOT_DOF_NAMES + self.coordinate_names
 
     @property
@@ -300,7 +325,7 @@ class MskModel:
     def dependent(self, coords: np.ndarray, order: int = 0) -> np.ndarray:
         """Dependent dof values (order 0) or their derivatives d^order q_dep / d q_indep^order, shape (n, n_dep).
 
-        coords: [rad or m], shape (n, 14), in :attr:`coordinate_names` order.
+        coords: [rad or m], shape (n, n_coord), in :attr:`coordinate_names` order.
         """
         c = self.coupling
         x = np.atleast_2d(coords)[:, c.indep_col - 6] - c.x0
@@ -314,7 +339,8 @@ class MskModel:
         raise ValueError(f"order must be 0, 1 or 2, got {order}")
 
     def full_qpos(self, root_qpos: np.ndarray, coords: np.ndarray) -> np.ndarray:
-        """qpos, shape (n, nq), from the root pose (n, 7) (MuJoCo free-joint layout) and the coordinates (n, 14)."""
+        """qpos, shape (n, nq), from the root pose (n, 7) (MuJoCo free-joint layout) and the coordinates
+        (n, n_coord)."""
         c = self.coupling
         coords = np.atleast_2d(coords)
         q = np.tile(self.model.qpos0, (coords.shape[0], 1))
@@ -486,18 +512,19 @@ def _check_side(side: str) -> str:
     return side
 
 
-def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False, lai_glmax=False) -> MskModel:
+def _finish(model, analysis, scale, implant, coords, xml, hip_wraps=False, lai_glmax=False,
+            upper_body=False) -> MskModel:
     muscles = _names(model, mujoco.mjtObj.mjOBJ_ACTUATOR, model.nu)
     coords = tuple(coords)
     mm = MskModel(model, analysis, scale, implant, coords, muscles, knee_coupling(model, coords),
-                  analysis_index(model, analysis), xml, hip_wraps, lai_glmax)
+                  analysis_index(model, analysis), xml, hip_wraps, lai_glmax, upper_body)
     for n in coords:
         mm.joint_id(n, analysis=True)
     return mm
 
 
 def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: bool = True,
-                lai_glmax: bool = True) -> MskModel:
+                lai_glmax: bool = True, upper_body: bool = True) -> MskModel:
     """Compose MyoLeg + project pieces.
 
     scale: :class:`msk.model.scaling.SubjectScale` or None (generic model). implant: sites of the implant head and cup.
@@ -506,12 +533,18 @@ def build_model(*, scale=None, implant: ImplantConfig | None = None, hip_wraps: 
         moment arm at 90 deg flexion -31 mm instead of -9 mm). Default on; False gives MyoLeg's own paths.
     lai_glmax: the longer gluteus maximus tendons of Lai et al. (2017) (:data:`LAI2017_GLMAX_SLACK_SHIFT`), for
         deep hip flexion. Default on; False keeps Rajagopal 2016's (MyoLeg's).
+    upper_body: Rajagopal 2016's lumbar joint and arms (:mod:`msk.model.upper_body`; 13 torque-driven coordinates after
+        the legs' 14, mass taken from the torso). Default on; False gives MyoLeg's rigid, armless trunk.
     """
     implant = ImplantConfig() if implant is None else implant
-    model = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax), analysis=False)
-    analysis = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax), analysis=True)
+    model = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax, upper_body), analysis=False)
+    analysis = _compile(_myoleg_spec(scale, implant, hip_wraps, lai_glmax, upper_body), analysis=True)
     coords = tuple(f"{c}_{s}" for s in SIDES for c in _COORDS_PER_SIDE)
-    return _finish(model, analysis, scale, implant, coords, None, hip_wraps, lai_glmax)
+    if upper_body:
+        from .upper_body import UPPER_BODY_COORDINATES
+
+        coords += UPPER_BODY_COORDINATES
+    return _finish(model, analysis, scale, implant, coords, None, hip_wraps, lai_glmax, upper_body)
 
 
 def model_from_xml(xml: str) -> MskModel:

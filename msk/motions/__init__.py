@@ -1,13 +1,18 @@
 """Built-in motions of the model, each a :class:`~msk.motion.Motion` with ground reactions that balance it.
 
-* ``"gait"`` / ``"gait-fast"``: level walking at ~1.0 / ~1.5 m/s, one stride from heel strike of the studied
-  leg to its next heel strike (:mod:`msk.motions.gait`).
+* ``"gait"``: one measured stride of level walking (OpenSim's Moco example trial, ~1.2 m/s, shipped in
+  ``assets/moco_walk``), heel strike of the studied leg to its next heel strike, closed into a periodic cycle and
+  scaled to the model's leg length (:mod:`msk.motions.measured_gait`).
+* ``"gait-synthetic"`` / ``"gait-fast"``: generated level walking at ~1.0 / ~1.5 m/s from textbook joint curves
+  (:mod:`msk.motions.gait`).
 * ``"sit-to-stand"``: from sitting on a seat (default 0.45 m) through seat-off to upright; ``"stand-to-sit"``: its
   time reverse (:mod:`msk.motions.sit_to_stand`); the seat carries the load the feet do not until seat-off.
 * ``"one-leg-stance"``: static stance on the ``side`` foot (:mod:`msk.motions.stance`).
 
 Ground reactions come from the model's whole-body dynamics (:mod:`msk.motions.grf`), so the residual wrench of
 inverse dynamics is round-off by construction. Walking strides are solved once per model and cached.
+:mod:`msk.motions.grf_from_kinematics` does the same for any motion (a measured one without force plates):
+contacts detected from the kinematics, the wrench shared over them.
 """
 
 from __future__ import annotations
@@ -16,10 +21,17 @@ import numpy as np
 
 from ..errors import MotionParameterError, UnknownNameError
 from ..motion import Motion
+from .grf_from_kinematics import (
+    ContactCandidate,
+    GroundContact,
+    ground_reactions_from_kinematics,
+    with_kinematic_ground_reactions,
+)
 
-__all__ = ["BUILTIN_MOTIONS", "builtin_motion"]
+__all__ = ["BUILTIN_MOTIONS", "builtin_motion", "ContactCandidate", "GroundContact",
+           "ground_reactions_from_kinematics", "with_kinematic_ground_reactions"]
 
-BUILTIN_MOTIONS = ("gait", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
+BUILTIN_MOTIONS = ("gait", "gait-synthetic", "gait-fast", "sit-to-stand", "stand-to-sit", "one-leg-stance")
 
 
 def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=None,
@@ -48,7 +60,11 @@ def builtin_motion(name: str, *, side: str = "r", n_frames: int = 201, model=Non
         from ..model import default_model
 
         model = default_model()
-    if name in ("gait", "gait-fast"):
+    if name == "gait":
+        from .measured_gait import measured_gait
+
+        return measured_gait(model, side, n_frames)[0]
+    if name in ("gait-synthetic", "gait-fast"):
         from .gait import gait_motion_kinematics
         from .gait_curves import gait_pattern
 

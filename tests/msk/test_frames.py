@@ -1,5 +1,5 @@
 """Reporting frames: Bergmann/OrthoLoad axes by their anatomical meaning, left-side mirroring, the contact point on
-the head, and the cup axis (Murray's radiographic definitions; msk.model's MJCF site and contact.placement's liner)
+the head, and the cup axis (Murray's radiographic definitions; msk.model's MJCF site and contact's liner placement)
 agreeing with each other and with the compiled model."""
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from contact.placement import cup_axis_in_pelvis as contact_cup_axis
-from contact.placement import pelvis_from_liner
+from contact import cup_axis_in_pelvis as contact_cup_axis
+from contact import pelvis_from_liner
 from msk.model import ImplantConfig, build_model
 from msk.model import cup_axis_in_pelvis as model_cup_axis
 from msk.model.frames import bergmann_from_femur, head_contact_point, lateral_sign
@@ -21,13 +21,13 @@ ANTERIOR, SUPERIOR, RIGHT = np.eye(3)
 @pytest.mark.parametrize("side", ["r", "l"])
 def test_bergmann_axes_mean_lateral_anterior_superior(side):
     """Bergmann +x lateral, +y anterior, +z superior, whatever the side (lateral is +z for the right femur, -z for
-    the left); an exact permutation, so the magnitude is unchanged."""
+    the left): each axis within 10 deg of the femur's anatomical direction (the shaft midline leans ~6 deg from the
+    femur body axes), orthonormal, so magnitudes are unchanged."""
     b = bergmann_from_femur(side)
     lateral = RIGHT if side == "r" else -RIGHT
-    np.testing.assert_array_equal(b @ lateral, [1.0, 0.0, 0.0])
-    np.testing.assert_array_equal(b @ ANTERIOR, [0.0, 1.0, 0.0])
-    np.testing.assert_array_equal(b @ SUPERIOR, [0.0, 0.0, 1.0])
-    np.testing.assert_array_equal(np.abs(b) @ np.ones(3), np.ones(3))
+    np.testing.assert_allclose(b @ b.T, np.eye(3), atol=1e-15)
+    for row, direction in zip(b, (lateral, ANTERIOR, SUPERIOR)):
+        assert row @ direction > np.cos(np.radians(10.0))
 
 
 def test_left_mirror_image_reads_like_the_right():

@@ -45,8 +45,7 @@ def test_hip_and_reserves():
 
 
 def test_liner_solve_recorded_and_read_back(tmp_path):
-    from contact.liner import LinerGeometry, build_liner, liner_contact_history
-    from contact.placement import pelvis_from_liner
+    from contact import LinerGeometry, build_liner, liner_contact_history, pelvis_from_liner
 
     liner = build_liner(LinerGeometry(n_faces=2000))
     series = liner_contact_history(np.array([[0.0, -2000.0, 0.0], [300.0, -2500.0, 100.0], [0.0, 0.0, 0.0]]),
@@ -80,7 +79,7 @@ def test_public_surface_and_import_direction():
 
     for mod in ("msk.record", "msk.record.rerun_log", "msk.record.blueprint", "msk.record.plots", "msk.record.tables",
                 "msk.record.scene", "msk.record.colormap", "msk.record.adapters", "msk.record.mujoco_scene",
-                "msk.record.readback", "msk.record.entities", "msk.record.rerun_parts"):
+                "msk.record.readback", "msk.record.entities", "msk.record.rerun_parts", "msk.record.sinks"):
         m = importlib.import_module(mod)
         assert m.__all__ and all(getattr(m, name) is not None for name in m.__all__), mod
     code = ("import sys, msk; before = set(sys.modules); import msk.record; new = set(sys.modules) - before; "

@@ -59,9 +59,10 @@ def test_entities_and_timelines(replay, synthetic):
     for entity in expected_temporal:
         frames = data["/" + entity].frames
         assert frames["frame"] == list(range(N)), entity
-        # duration timelines hold integer nanoseconds (rerun truncates seconds * 1e9); cycle_pct: 1 s == 1 %
+        # duration timelines hold integer nanoseconds (rerun truncates seconds * 1e9); the cycle is a sequence of
+        # hundredths of a percent (0.25 % steps survive exactly)
         np.testing.assert_array_equal(frames["time"], (synthetic["time"] * 1e9).astype(np.int64))
-        np.testing.assert_array_equal(frames["cycle_pct"], (synthetic["cycle_percent"] * 1e9).astype(np.int64))
+        np.testing.assert_array_equal(frames["cycle_pct_x100"], np.rint(synthetic["cycle_percent"] * 100))
     for entity in ["world", r"world/bodies/femur\ r/bone", "world/contact", "world/contact/colorbar", "summary"]:
         assert data["/" + entity].static, entity
     reader = rr.chunk.RrdReader(path)
@@ -217,7 +218,7 @@ def test_shipped_blueprint_loads_and_matches_code(tmp_path):
     assert views["Hip replay"] == ("3D", "/world")
     assert views["Hip force (%BW)"] == ("TimeSeries", "/plots/hip_force_bw")
     assert views["Summary"] == ("TextDocument", "/summary")
-    assert shipped["/time_panel"].frames["TimePanelBlueprint:timeline"][-1] == ["cycle_pct"]
+    assert shipped["/time_panel"].frames["TimePanelBlueprint:timeline"][-1] == ["cycle_pct_x100"]
     assert isinstance(replay_blueprint(), rr.blueprint.Blueprint)
 
 
@@ -230,3 +231,27 @@ def test_arrow_layouts_match_rerun_components():
 
     assert _vec3_array(np.zeros((1, 3))).type == rr.components.Vector3DBatch([[0, 0, 0]]).as_arrow_array().type
     assert _LINE_STRIP3 == rr.components.LineStrip3DBatch([[[0, 0, 0], [1, 1, 1]]]).as_arrow_array().type
+
+
+def test_blueprint_views_point_at_logged_entities(replay, synthetic, tmp_path):
+    """Every view's origin holds data of the replay; without a contact surface the contact views are left out."""
+    from msk.record.blueprint import replay_blueprint
+
+    def origins(rrd):
+        views = _views(read_replay(rrd, blueprint=True))
+        return views, {e for e in read_replay(rrd)}
+
+    for contact in (True, False):  # the standard scalars of a run with and without a contact surface
+        kw = dict(synthetic, scalars={"reserves/hip_flexion_r": np.zeros(N), "residual/pelvis_force_n": np.ones(N)})
+        if contact:
+            kw["scalars"].update({"pressure_mpa/peak": np.ones(N), "contact_area_pct": np.ones(N)})
+        else:
+            kw = {k: v for k, v in kw.items() if k not in ("contact_mesh", "face_pressure_pa", "pressure_scale")}
+        path = record_replay(tmp_path / f"contact_{contact}.rrd", **kw)
+        views, entities = origins(path)
+        assert ("Bearing pressure" in views) == contact and ("Pressure (MPa)" in views) == contact
+        for name, (_, origin) in views.items():
+            assert any(e == origin or e.startswith(origin + "/") for e in entities), (name, origin)
+    assert len(_views(read_replay(replay[1], blueprint=True))) == len(_views(
+        read_replay(write_blueprint(tmp_path / "bp.rbl"), blueprint=True)))
+    assert isinstance(replay_blueprint(contact=False), rr.blueprint.Blueprint)

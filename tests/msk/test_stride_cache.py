@@ -43,6 +43,7 @@ def test_key_follows_pattern_and_scale():
 
     class Scaled:
         scale = "SubjectScale(mass_kg=60, height_m=1.6)"
+        model = m.model
 
     assert stride_key(Scaled, slow) != stride_key(m, slow)
 
@@ -52,6 +53,7 @@ def test_cache_solves_once_then_reads(tmp_path, monkeypatch):
 
     class Other:
         scale = "a subject with no shipped stride"
+        model = default_model().model
 
     calls = []
 
@@ -72,6 +74,7 @@ def test_shipped_strides_are_current(fast):
         "assets/strides/ is out of date with msk.motions: run `python scripts/write_stride_assets.py`")
 
 
+@pytest.mark.slow  # one stride solve: 30 s on a quiet 2-core machine, minutes on a busy one
 def test_shipped_stride_equals_a_fresh_solve():
     """The shipped file is the solver's output (two code paths agree).
 
