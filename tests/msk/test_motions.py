@@ -328,18 +328,18 @@ def test_sit_to_stand_starts_with_the_seat_carrying_the_body(model, sit_to_stand
     """Sitting at rest on the seat: the hip carries far less than in standing up (the old motion started at
     seat-off with 5.5 BW in its first frame); here < 2 BW, and the knee < 1.5 BW."""
     r = sit_to_stand_result
-    assert r.hip.magnitude_bw[0] < 200.0 and r.knee.magnitude_bw[0] < 150.0
+    assert r.hip.magnitude_pct_bw[0] < 200.0 and r.knee.magnitude_pct_bw[0] < 150.0
 
 
-@pytest.mark.xfail(strict=True, reason="measured hip 6.6 BW, knee 10.4 BW, reserves up to 11 N m on the armless "
-                                       "model (6.8 / 10.2 BW with a lumbar joint): near seat-off static "
+@pytest.mark.xfail(strict=True, reason="measured hip 6.8 BW, knee 10.2 BW on the whole-body model (6.6 / 10.4 BW, "
+                                       "reserves up to 11 N m, legs-only): near seat-off static "
                                        "optimisation saturates glmax3, biceps femoris and rectus femoris and "
                                        "drives vastus lateralis to ~4.7 kN for a ~73 N m knee moment")
 def test_sit_to_stand_joint_loads_physiological(model, sit_to_stand_result):
     """Instrumented implants: ~2 BW rising from a chair (Bergmann et al. 2001, J Biomech 34:859); allowed hip
     <= 3.5 BW and knee <= 4 BW with reserves <= 5 % of the net joint moment."""
     r = sit_to_stand_result
-    assert r.hip.magnitude_bw.max() <= 350.0 and r.knee.magnitude_bw.max() <= 400.0
+    assert r.hip.magnitude_pct_bw.max() <= 350.0 and r.knee.magnitude_pct_bw.max() <= 400.0
     from msk.dynamics.inverse_dynamics import inverse_dynamics
 
     motion = _motion(model, "sit-to-stand")
@@ -376,13 +376,13 @@ def _sts_reference_phase(tab, seat_off):
 @pytest.mark.reference
 @pytest.mark.parametrize("coordinate", ["hip_flexion_r", "knee_angle_r",
                                         pytest.param("ankle_angle_r", marks=pytest.mark.xfail(
-                                            strict=True, reason="measured r = 0.71: the ankle is held at its "
+                                            strict=True, reason="measured r = 0.72: the ankle is held at its "
                                                                 "seated angle until seat-off, where people "
                                                                 "dorsiflex ~7 deg")),
                                         "pelvis_tilt",
                                         pytest.param("lumbar_extension", marks=pytest.mark.xfail(
-                                            strict=True, reason="measured r = 0.24 with the upper-body branch's "
-                                                                "lumbar joint: ours flexes in step with the "
+                                            strict=True, reason="measured r = 0.24 on the whole-body model: "
+                                                                "the lumbar joint flexes in step with the "
                                                                 "pelvis and peaks after seat-off; measured rises "
                                                                 "start flexed and peak before it"))])
 def test_sit_to_stand_correlates_with_real_rise(model, reference_dir, coordinate):
@@ -460,10 +460,11 @@ def test_one_leg_stance_hip_force_points_lateral_inferior(model, one_leg):
     assert 10.0 <= tilt.min() and tilt.max() <= 22.0
 
 
-@pytest.mark.xfail(strict=True, reason="measured 3.38 BW (static optimisation's usual excess over in vivo)")
+@pytest.mark.xfail(strict=True, reason="measured 3.27 BW on the whole-body model, 3.38 BW legs-only (static "
+                                       "optimisation's usual excess over in vivo)")
 def test_one_leg_stance_hip_force_magnitude(model, one_leg):
     """In vivo one-leg stance ~2.3-2.8 BW (Bergmann et al. 2016); allowed 2.0-3.2 BW."""
-    peak = one_leg[1].hip.magnitude_bw.max() / 100.0
+    peak = one_leg[1].hip.magnitude_pct_bw.max() / 100.0
     assert 2.0 <= peak <= 3.2
 
 
@@ -490,7 +491,10 @@ def test_left_side_mirrors_right_side(model, name, tol_rad, tol_m, tol_bw):
     right, left = _motion(model, name, "r"), _motion(model, name, "l")
     swap = {n: n[:-1] + {"r": "l", "l": "r"}[n[-1]] if n[-2:] in ("_r", "_l") else n for n in right.coordinate_names}
     idx = [right.coordinate_names.index(swap[n]) for n in left.coordinate_names]
-    np.testing.assert_allclose(left.coordinates, right.coordinates[:, idx], atol=tol_rad)
+    # the trunk's sideways bending and axial rotation change sign in the mirror (the arms' coordinates do not:
+    # Rajagopal's left arm axes are mirrored already)
+    sign = np.array([-1.0 if n in ("lumbar_bending", "lumbar_rotation") else 1.0 for n in left.coordinate_names])
+    np.testing.assert_allclose(left.coordinates, sign * right.coordinates[:, idx], atol=tol_rad)
     mirror = np.diag([-1.0, 1.0, 1.0])
     o_left, o_right = left.pelvis_position[0], right.pelvis_position[0]
     np.testing.assert_allclose(left.pelvis_position - o_left, (right.pelvis_position - o_right) @ mirror, atol=tol_m)
