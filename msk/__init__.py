@@ -3,6 +3,7 @@
 from .errors import (
     InfeasibleFrameError,
     MotionFormatError,
+    MotionParameterError,
     MskError,
     NoContactError,
     OutputExistsError,
@@ -18,6 +19,7 @@ __all__ = [
     "InfeasibleFrameError",
     "NoContactError",
     "OutputExistsError",
+    "MotionParameterError",
     "Motion",
     "GroundReaction",
     "WORLD_FROM_OPENSIM",

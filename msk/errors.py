@@ -11,6 +11,7 @@ __all__ = [
     "NoContactError",
     "OutputExistsError",
     "OsimImportError",
+    "MotionParameterError",
 ]
 
 
@@ -83,3 +84,8 @@ class OsimImportError(MskError):
         where = ", ".join(s for s in (str(path) if path else "", element or "") if s)
         super().__init__((where + ": " if where else "") + message)
         self.path, self.element = path, element
+
+
+class MotionParameterError(MskError, ValueError):
+    """A parameter of a built-in motion (seat height, side, frame count) is outside what the model can do; the
+    message names the parameter and the allowed range or values."""
