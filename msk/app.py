@@ -167,7 +167,8 @@ def load_motion(opts: SimulateOptions, model) -> tuple:
                                             "ground_contact": contact.summary()}
     from .motions import builtin_motion
 
-    motion = builtin_motion(opts.motion, side=opts.side, n_frames=opts.frames, model=model)
+    motion = builtin_motion(opts.motion, side=opts.side, n_frames=opts.frames, model=model,
+                            seat_height_m=opts.seat_height_m)
     return motion, {"ground_reactions": "from the model's whole-body dynamics (built-in motion)"}
 
 

@@ -125,6 +125,7 @@ class SimulateOptions:
     end: float | None = None
     side: str = "r"
     frames: int = 201
+    seat_height_m: float | None = None
     mass: float | None = None
     height: float | None = None
     myoleg_paths: bool = False
@@ -161,6 +162,8 @@ class SimulateOptions:
             raise OptionError(f"criterion must be one of {CRITERIA}, got {self.criterion!r}")
         if self.hip not in ("tha", "natural"):
             raise OptionError(f"hip must be 'tha' or 'natural', got {self.hip!r}")
+        if self.seat_height_m is not None and self.motion not in ("sit-to-stand", "stand-to-sit"):
+            raise OptionError("--seat-height goes with the sit-to-stand and stand-to-sit motions")
         if not (isinstance(self.frames, int) and self.frames >= 8):
             raise OptionError(f"a built-in motion needs at least 8 frames, got {self.frames!r}")
         if self.mass is not None:
