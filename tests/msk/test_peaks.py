@@ -83,3 +83,28 @@ def test_shared_trial_lists_its_complete_right_stance_only(reference_dir):
     windowed = msk.simulate(motion, model=model, window=(0.8, 2.0))
     assert stance_summary(windowed) == []
     assert windowed.time[0] >= 0.8 - 1e-9 and windowed.time[-1] <= 2.0 + 1e-9
+
+
+@pytest.mark.parametrize("name", ["gait", "gait-synthetic", "gait-fast", "sit-to-stand", "stand-to-sit",
+                                  "one-leg-stance"])
+def test_every_bw_value_of_the_summary_is_in_body_weights(name):
+    """summary.json's *_bw keys hold multiples of body weight, as named: each equals the force it reports divided
+    by the body weight, computed here from the result's force vectors (not from the summary's own code path)."""
+    import msk
+    from msk.report import msk_summary
+
+    model = msk.default_model()
+    result = msk.simulate(msk.builtin_motion(name, model=model, n_frames=41), model=model)
+    s = msk_summary(result)
+    w = result.body_weight
+    hip = np.linalg.norm(result.hip.force_femur, axis=1) / w
+    knee = np.linalg.norm(result.knee.force_tibia, axis=1) / w
+    assert s["hip_contact_peak_bw"] == pytest.approx(np.nanmax(hip), rel=1e-12)
+    assert s["knee_contact_peak_bw"] == pytest.approx(np.nanmax(knee), rel=1e-12)
+    k = int(np.nanargmax(hip))
+    np.testing.assert_allclose(s["hip_contact_peak_bergmann_bw"], result.hip.force_bergmann[k] / w, rtol=1e-12)
+    for st in s["hip_stances"]:
+        assert 0.0 < st["first_peak_bw"] <= np.nanmax(hip) + 1e-12 and 0.0 < st["second_peak_bw"] <= np.nanmax(hip)
+    for key, value in s.items():
+        if key.endswith("_bw") and isinstance(value, float):
+            assert 0.0 < value < 20.0, (key, value)  # a hip or knee force in percent would read 100s
