@@ -315,3 +315,55 @@ def test_import_osim_refuses_a_file_that_is_no_opensim_model(tmp_path, capsys):
     assert main(["import-osim", str(bad), "-o", str(out)]) == 2
     assert "not_a_model.osim" in capsys.readouterr().err
     assert not out.exists()
+
+
+@pytest.mark.parametrize("stage", ["msk.pipeline.simulate", "msk.contact_stage.liner_stage",
+                                   "msk.record.record_replay", "msk.record.tables.write_summary_json"])
+def test_overwrite_interrupted_in_each_stage_keeps_the_earlier_set(tmp_path, monkeypatch, capsys, stage):
+    """Ctrl-C (KeyboardInterrupt, what SIGINT raises) in the musculoskeletal, contact, replay or summary stage of
+    an --overwrite run: the folder holds exactly the earlier result set, byte for byte, and no hidden part."""
+    import importlib
+
+    out = tmp_path / "out"
+    args = ["simulate", "one-leg-stance", "--frames", "12", "--out", str(out), "--quiet", *SMALL_LINER]
+    assert main(args) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    module, name = stage.rsplit(".", 1)
+
+    def interrupted(*a, **k):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(importlib.import_module(module), name, interrupted)
+    capsys.readouterr()
+    assert main([*args, "--overwrite", "--frames", "16"]) == 130
+    assert "previous results, untouched" in capsys.readouterr().err
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
+
+
+def test_sigint_to_a_running_process_keeps_the_earlier_set(tmp_path):
+    """A real SIGINT to a child process during an --overwrite run (it arrives while the run works): exit 130 and
+    the earlier result set intact."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "out"
+    base = [sys.executable, "-m", "msk.cli", "simulate", "one-leg-stance", "--frames", "12", "--out", str(out),
+            "--quiet", *SMALL_LINER]
+    env = {**os.environ, "PYTHONWARNINGS": "ignore"}
+    subprocess.run(base, check=True, capture_output=True, env=env, timeout=300)
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    proc = subprocess.Popen([*base, "--overwrite", "--frames", "200", "--criterion", "min-hip-force"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list(tmp_path.glob(".out.part-*")):  # the run has started writing
+        time.sleep(0.05)
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err.decode()[-2000:]
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
