@@ -42,20 +42,21 @@ THRESHOLD_N = 20.0  # [N] measured foot loaded (the plates' usual contact thresh
 
 
 def load_subject01():
-    from msk.io.convert import MotionWarning, load_opensim_motion
+    from msk.io.convert import WHOLE_BODY_COORDINATES, MotionWarning, load_opensim_motion
 
     folder = REFERENCE / "subject01_walk"
     with warnings.catch_warnings():
-        warnings.simplefilter("ignore", MotionWarning)  # lumbar / arm columns MyoLeg lacks
+        warnings.simplefilter("ignore", MotionWarning)  # knee_beta and wrist columns the model lacks
         motion = load_opensim_motion(folder / "subject01_walk1_rajagopal_generic_ik.mot",
-                                     folder / "subject01_walk1_grf.mot", folder / "subject01_walk1_grf.xml")
+                                     folder / "subject01_walk1_grf.mot", folder / "subject01_walk1_grf.xml",
+                                     model_coordinates=WHOLE_BODY_COORDINATES)  # the trial's lumbar and arms
     return motion, 72.6
 
 
 def load_moco(step: int = 10):
     """moco_walk with numpy: header skipped to ``endheader``, ``/jointset/J/C/value`` -> C, ``/speed`` and
     ``knee_angle_*_beta`` columns dropped (radians), then the project's own OpenSim -> world conversion."""
-    from msk.io.convert import MotionWarning, motion_from_opensim
+    from msk.io.convert import WHOLE_BODY_COORDINATES, MotionWarning, motion_from_opensim
     from msk.io.external_loads import read_external_loads
     from msk.io.opensim import OpenSimTable, read_opensim_table
 
@@ -75,7 +76,8 @@ def load_moco(step: int = 10):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", MotionWarning)
         motion = motion_from_opensim(table, read_opensim_table(folder / "grf_walk.mot"),
-                                     read_external_loads(folder / "grf_walk.xml"), name="moco_walk")
+                                     read_external_loads(folder / "grf_walk.xml"), name="moco_walk",
+                                     model_coordinates=WHOLE_BODY_COORDINATES)
     return motion.select(slice(None, None, step)), 85.27
 
 
