@@ -128,3 +128,21 @@ def test_pelvis_path_scaled_to_the_models_legs(model):
     ratio = _leg_length(tall, "r") / _leg_length(model, "r")
     advance = [m.pelvis_position[-1] - m.pelvis_position[0] for m in (short, long_)]
     np.testing.assert_allclose(advance[1], advance[0] * ratio, rtol=1e-6, atol=1e-9)
+
+
+@pytest.mark.reference
+def test_joint_angles_correlate_with_the_other_measured_trial(model, gait, reference_dir):
+    """The built-in stride against OpenSim's subject01 trial (another subject; right heel strikes at 0.618 and
+    1.852 s, the shared README), time-normalised heel strike to heel strike: hip, knee and ankle flexion r >= 0.95."""
+    r = reference_dir / "subject01_walk"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", msk.MotionWarning)
+        trial = msk.load_opensim_motion(r / "subject01_walk1_rajagopal_generic_ik.mot",
+                                        model_coordinates=model.coordinate_names)
+    motion, _ = gait
+    u = motion.cycle_percent / 100.0
+    for name in ("hip_flexion_r", "knee_angle_r", "ankle_angle_r"):
+        ours = motion.coordinates[:, motion.coordinate_names.index(name)]
+        theirs = np.interp(0.618 + u * (1.852 - 0.618), trial.time,
+                           trial.coordinates[:, trial.coordinate_names.index(name)])
+        assert np.corrcoef(ours, theirs)[0, 1] >= 0.95, name
