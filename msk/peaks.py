@@ -18,10 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .signal import CONTACT_THRESHOLD_N  # [N] a foot is in contact while its vertical force exceeds it
+
 __all__ = ["Stance", "stance_phases", "stance_peaks", "CONTACT_THRESHOLD_N", "MIN_STANCE_FRAMES"]
 
-#: [N] a foot is in contact while its vertical ground force exceeds this.
-CONTACT_THRESHOLD_N = 20.0
 #: frames: shorter contacts are ignored.
 MIN_STANCE_FRAMES = 4
 

@@ -57,17 +57,18 @@ import numpy as np
 from scipy import signal as sps
 from scipy.interpolate import CubicSpline
 
-from ..io.convert import GRF_CUTOFF_HZ, KINEMATICS_CUTOFF_HZ, PELVIS_COORDINATES, motion_from_opensim
+from ..io.convert import GRF_CUTOFF_HZ, KINEMATICS_CUTOFF_HZ, PELVIS_COORDINATES, _plain_labels, motion_from_opensim
 from ..io.opensim import MotionWarning, OpenSimTable, read_opensim_table
 from ..motion import Motion
+from ..signal import CONTACT_THRESHOLD_N
 
 __all__ = ["DATA_DIR", "SUBJECT_LEG_LENGTH_M", "CONTACT_N", "StrideCut", "stride_closure", "measured_gait"]
 
 DATA_DIR = Path(__file__).resolve().parents[2] / "assets" / "moco_walk"
 #: [m] hip-to-ankle joint distance of the trial's subject (subject_walk_scaled.osim: femur 0.3989 + tibia 0.4652)
 SUBJECT_LEG_LENGTH_M = 0.3988529689622225 + 0.46517425728
-#: [N] a foot is on the ground while its plate's vertical force exceeds this
-CONTACT_N = 20.0
+#: [N] a foot is on the ground while its plate's vertical force exceeds this (the project's one threshold)
+CONTACT_N = CONTACT_THRESHOLD_N
 #: forward pelvis translation keeps its stride advance (OpenSim ground x)
 _PROGRESSION = "pelvis_tx"
 _TRANSLATIONS = ("pelvis_tx", "pelvis_ty", "pelvis_tz")
@@ -154,14 +155,10 @@ def measured_gait(model, side: str = "r", n_frames: int = 201, *, data_dir: Path
     from .grf import sole_points, with_ground_reactions
 
     grf_time, fz = _plates(data_dir)
-    with warnings.catch_warnings():  # the file's header miscounts its columns (a known caveat): read as OpenSim does
-        warnings.simplefilter("ignore", MotionWarning)
-        kin = read_opensim_table(data_dir / "coordinates.sto")
-    from ..io.convert import _plain_labels
-
+    # the file's header miscounts its columns and its labels are state paths (known caveats): read as OpenSim does
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", MotionWarning)
-        kin = _plain_labels(kin)
+        kin = _plain_labels(read_opensim_table(data_dir / "coordinates.sto"))
     t = kin.time
     strikes = {s: tuple(a for a, _b in _contacts(grf_time, fz[s]) if a > grf_time[0]) for s in ("r", "l")}
     periods = [float(v[1] - v[0]) for v in strikes.values() if len(v) >= 2]
