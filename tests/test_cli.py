@@ -350,10 +350,13 @@ def test_sigint_to_a_running_process_keeps_the_earlier_set(tmp_path):
     import sys
     import time
 
+    from msk.sweep import _worker_environment
+
     out = tmp_path / "out"
     base = [sys.executable, "-m", "msk.cli", "simulate", "one-leg-stance", "--frames", "12", "--out", str(out),
             "--quiet", *SMALL_LINER]
-    env = {**os.environ, "PYTHONWARNINGS": "ignore"}
+    with _worker_environment():  # an earlier `import opensim` in this process points children at its libcasadi
+        env = {**os.environ, "PYTHONWARNINGS": "ignore"}
     subprocess.run(base, check=True, capture_output=True, env=env, timeout=300)
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     proc = subprocess.Popen([*base, "--overwrite", "--frames", "200", "--criterion", "min-hip-force"],

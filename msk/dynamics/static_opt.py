@@ -9,9 +9,12 @@ a failed or infeasible frame keeps NaN in its rows (never zeros) and its index i
 
 from __future__ import annotations
 
+import contextlib
 import enum
+import signal
+import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import casadi as ca
@@ -174,6 +177,27 @@ def _nlp_caller(qp: StaticOptimizationQP, options: dict | None):
     return call
 
 
+@contextlib.contextmanager
+def _deferred_interrupt() -> Iterator[list]:
+    """Hold Ctrl-C (SIGINT) until the current frame's solve returns; the frame loop then raises KeyboardInterrupt.
+
+    casadi's ipopt interface catches the KeyboardInterrupt that Python's default handler raises inside its
+    callbacks, ends that solve with ``NonIpopt_Exception_Thrown`` and returns normally, so an interrupted run
+    would go on (checked: a child process solving in a loop and sent SIGINT exits 0). Here the handler only
+    records the signal. Outside the main thread (where handlers cannot be set, e.g. a Dask worker thread)
+    nothing changes.
+    """
+    pending: list = []
+    if threading.current_thread() is not threading.main_thread():
+        yield pending
+        return
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: pending.append(signum))
+    try:
+        yield pending
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def solve_qp_frames(qp: StaticOptimizationQP, *, solver: str | None = None, warm_start: bool = True,
                     reserve_threshold: float = 1.0, raise_on_failure: bool = False, nlp_options: dict | None = None,
                     progress: Callable[[int, int], None] | None = None) -> MuscleSolution:
@@ -189,30 +213,33 @@ def solve_qp_frames(qp: StaticOptimizationQP, *, solver: str | None = None, warm
     iterations = np.full(nf, -1, dtype=np.int64)
     seconds = np.zeros(nf)
     warm = None
-    for k in range(nf):
-        t0 = time.perf_counter()
-        x_dm, lam_x, lam_a, stats = call(k, warm if warm_start else None)
-        seconds[k] = time.perf_counter() - t0
-        iterations[k] = int(stats.get("iter_count", -1))
-        x = np.array(x_dm, dtype=np.float64).ravel()
-        st = SolverStatus.FAILED
-        if stats.get("success", False) and np.isfinite(x).all():
-            residual = np.abs(qp.constraint_matrix[k] @ x - qp.constraint_rhs[k]).max()
-            scale = 1.0 + np.abs(qp.constraint_rhs[k]).max()
-            in_bounds = (x >= qp.lower - _BOUND_TOL).all() and (x <= qp.upper + _BOUND_TOL).all()
-            if residual <= _FEASIBILITY_TOL * scale and in_bounds:
-                x = np.clip(x, qp.lower, qp.upper)
-                X[k] = x
-                objective[k] = qp.objective_value(k, x)
-                r_k = (x[nm:] * qp.reserve_torque)[~torque]
-                big = r_k.size > 0 and np.abs(r_k).max() > reserve_threshold
-                st = SolverStatus.OPTIMAL_WITH_RESERVES if big else SolverStatus.OPTIMAL
-                warm = (x_dm, lam_x, lam_a)
-        elif _is_infeasible(solver, stats):
-            st = SolverStatus.INFEASIBLE
-        status[k] = st
-        if progress is not None:
-            progress(k + 1, nf)
+    with _deferred_interrupt() as interrupted:
+        for k in range(nf):
+            t0 = time.perf_counter()
+            x_dm, lam_x, lam_a, stats = call(k, warm if warm_start else None)
+            if interrupted:  # Ctrl-C during that solve (see _deferred_interrupt)
+                raise KeyboardInterrupt
+            seconds[k] = time.perf_counter() - t0
+            iterations[k] = int(stats.get("iter_count", -1))
+            x = np.array(x_dm, dtype=np.float64).ravel()
+            st = SolverStatus.FAILED
+            if stats.get("success", False) and np.isfinite(x).all():
+                residual = np.abs(qp.constraint_matrix[k] @ x - qp.constraint_rhs[k]).max()
+                scale = 1.0 + np.abs(qp.constraint_rhs[k]).max()
+                in_bounds = (x >= qp.lower - _BOUND_TOL).all() and (x <= qp.upper + _BOUND_TOL).all()
+                if residual <= _FEASIBILITY_TOL * scale and in_bounds:
+                    x = np.clip(x, qp.lower, qp.upper)
+                    X[k] = x
+                    objective[k] = qp.objective_value(k, x)
+                    r_k = (x[nm:] * qp.reserve_torque)[~torque]
+                    big = r_k.size > 0 and np.abs(r_k).max() > reserve_threshold
+                    st = SolverStatus.OPTIMAL_WITH_RESERVES if big else SolverStatus.OPTIMAL
+                    warm = (x_dm, lam_x, lam_a)
+            elif _is_infeasible(solver, stats):
+                st = SolverStatus.INFEASIBLE
+            status[k] = st
+            if progress is not None:
+                progress(k + 1, nf)
     a, u = X[:, :nm], X[:, nm:]
     forces = prob.force_gain * a + prob.force_passive
     torques = u * qp.reserve_torque

@@ -344,3 +344,34 @@ def test_module_exports_resolve():
     for mod in (msk.dynamics.static_opt, msk.dynamics.so_problem):
         for name in mod.__all__:
             assert getattr(mod, name) is not None, f"{mod.__name__}.{name}"
+
+
+@pytest.mark.parametrize("solver", ["daqp", "ipopt"])
+def test_ctrl_c_during_a_solve_interrupts_the_run(solver, monkeypatch):
+    """SIGINT arriving while a frame is being solved stops the run with KeyboardInterrupt once that solve returns
+    (casadi's ipopt interface would otherwise swallow it and carry on); the handler is restored afterwards."""
+    import os
+    import signal
+
+    import msk.dynamics.static_opt as so
+
+    maker = so._nlp_caller if solver == "ipopt" else so._qp_caller
+    solved = []
+
+    def interrupting(qp, *args):
+        call = maker(qp, *args)
+
+        def one(k, warm):
+            if k == 2:
+                os.kill(os.getpid(), signal.SIGINT)  # Ctrl-C while frame 2 is solved
+            solved.append(k)
+            return call(k, warm)
+
+        return one
+
+    monkeypatch.setattr(so, "_nlp_caller" if solver == "ipopt" else "_qp_caller", interrupting)
+    before = signal.getsignal(signal.SIGINT)
+    with pytest.raises(KeyboardInterrupt):
+        solve_static_optimization(random_problem(nf=6), solver=solver)
+    assert solved == [0, 1, 2]  # frame 2 finished, frame 3 never started
+    assert signal.getsignal(signal.SIGINT) is before
